@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.18)
+project(curvetrack VERSION 0.1.0 DESCRIPTION "Learned, constraint-aware path tracking for fixed-wing UAVs over Fast DDS" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(CURVETRACK_BUILD_TESTS "Build the GoogleTest unit and integration tests" ON)
+option(CURVETRACK_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+include(cmake/CurvetrackHelpers.cmake)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(idl)
+curvetrack_add_subdirectories(common)
+curvetrack_add_subdirectories(services)
+install(DIRECTORY deploy/profiles deploy/paths DESTINATION ${CMAKE_INSTALL_DATADIR}/curvetrack OPTIONAL)
+
+if(CURVETRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+# The topic contract: generate C++ types, PubSubTypes and TypeObjects with fastddsgen at build
+# time into the build tree (never committed), and embed the IDL text for MCAP schemas.
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+file(GLOB CURVETRACK_IDL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
+list(SORT CURVETRACK_IDL_FILES)
+set(gen_dir ${CMAKE_BINARY_DIR}/generated/curvetrack_msgs)
+
+set(gen_sources)
+foreach(idl ${CURVETRACK_IDL_FILES})
+  get_filename_component(stem ${idl} NAME_WE)
+  foreach(suffix ".cxx" "PubSubTypes.cxx" "TypeObject.cxx")
+    list(APPEND gen_sources ${gen_dir}/${stem}${suffix})
+  endforeach()
+endforeach()
+
+add_custom_command(
+  OUTPUT ${gen_sources}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
+  # -cs: case-sensitive identifiers, so a member `header` may have type `Header` (as in ROS 2).
+  COMMAND ${FASTDDSGEN} -cs -typeobject -replace -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CURVETRACK_IDL_FILES} > ${gen_dir}.log
+  DEPENDS ${CURVETRACK_IDL_FILES}
+  COMMENT "fastddsgen: generating the curvetrack_msgs types"
+  VERBATIM)
+
+set(idl_text_cpp ${CMAKE_BINARY_DIR}/generated/idl_text.cpp)
+add_custom_command(
+  OUTPUT ${idl_text_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${idl_text_cpp} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
+  DEPENDS ${CURVETRACK_IDL_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
+  COMMENT "Embedding IDL text for MCAP schemas")
+
+add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp})
+# Generated code is not ours to fix: no warnings from it.
+target_compile_options(curvetrack_msgs PRIVATE -w)
+target_include_directories(curvetrack_msgs PUBLIC ${CMAKE_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(curvetrack_msgs PUBLIC fastrtps fastcdr)
