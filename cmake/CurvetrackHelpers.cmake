@@ -2,10 +2,16 @@
 
 # Add every immediate child folder of DIR that has a CMakeLists.txt (components are added by
 # creating their folder; no central list to edit).
+# CURVETRACK_COMPONENTS (a developer option, e.g. "core;names;dds"): when set, only folders of
+# those names are added — to build one part while another is half-written.
+set(CURVETRACK_COMPONENTS "" CACHE STRING "Only add the folders of these names (empty: all)")
 function(curvetrack_add_subdirectories dir)
   file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*)
   list(SORT children)
   foreach(child ${children})
+    if(CURVETRACK_COMPONENTS AND NOT child IN_LIST CURVETRACK_COMPONENTS)
+      continue()
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${child}/CMakeLists.txt)
       add_subdirectory(${dir}/${child})
     endif()

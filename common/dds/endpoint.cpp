@@ -1,0 +1,208 @@
+#include "dds/endpoint.hpp"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/rtps/common/Guid.h>
+
+#include <functional>
+
+namespace curvetrack::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::string EndpointStatus::last_incompatible_policy() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_policy_;
+}
+
+bool EndpointStatus::wait_for_matched(size_t n, std::chrono::milliseconds timeout) const
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_for(lock, timeout, [&] { return matched_.load() >= n; });
+}
+
+void EndpointStatus::on_matched_changed(int current_count)
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    matched_.store(current_count < 0 ? 0 : static_cast<size_t>(current_count));
+  }
+  changed_.notify_all();
+}
+
+void EndpointStatus::on_incompatible(const std::string& policy)
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_policy_ = policy;
+    incompatible_.fetch_add(1);
+  }
+  changed_.notify_all();
+}
+
+
+
+bool WriterEndpoint::write_untyped(void* data)
+{
+  const bool ok = writer_->write(data);
+  if (ok) published_.fetch_add(1);
+  return ok;
+}
+
+
+
+namespace {
+int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t)
+{
+  return static_cast<int64_t>(t.seconds()) * 1000000000 + static_cast<int64_t>(t.nanosec());
+}
+}  // namespace
+
+bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
+{
+  fdds::SampleInfo sample_info;
+  // Skip invalid samples (disposals, unregistrations): they carry no data.
+  while (reader_->take_next_sample(data, &sample_info) == ReturnCode_t::RETCODE_OK) {
+    if (!sample_info.valid_data) continue;
+    count_received();
+    if (info) {
+      info->source_timestamp_ns = to_ns(sample_info.source_timestamp);
+      info->reception_timestamp_ns = to_ns(sample_info.reception_timestamp);
+      const auto& guid = sample_info.sample_identity.writer_guid();
+      uint64_t h = 1469598103934665603ull;  // FNV-1a over the GUID bytes
+      for (auto b : guid.guidPrefix.value) h = (h ^ b) * 1099511628211ull;
+      for (auto b : guid.entityId.value) h = (h ^ b) * 1099511628211ull;
+      info->publisher_id = h;
+    }
+    return true;
+  }
+  return false;
+}
+
+bool ReaderEndpoint::wait_for_data(std::chrono::milliseconds timeout)
+{
+  eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),
+                     static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
+  return reader_->wait_for_unread_message(t);
+}
+
+}  // namespace curvetrack::dds
+
+// ---- entity creation and listeners ----
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include <iostream>
+#include <stdexcept>
+
+#include "dds/node_core.hpp"
+
+namespace curvetrack::dds {
+
+class WriterEndpoint::Listener : public fdds::DataWriterListener {
+ public:
+  Listener(std::shared_ptr<EndpointStatus> status, std::string topic)
+      : status_(std::move(status)), topic_(std::move(topic)) {}
+
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override
+  {
+    status_->on_matched_changed(info.current_count);
+  }
+
+  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override
+  {
+    const std::string policy = qos_policy_name(s.last_policy_id);
+    std::cerr << "[dds] incompatible QoS on " << topic_ << " (writer): a reader requests more than offered: "
+              << policy << "\n";
+    status_->on_incompatible(policy);
+  }
+
+ private:
+  std::shared_ptr<EndpointStatus> status_;
+  std::string topic_;
+};
+
+WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type,
+                               QosPreset qos)
+    : node_(std::move(node)),
+      status_(std::make_shared<EndpointStatus>()),
+      topic_name_(std::move(topic_name)),
+      qos_(qos)
+{
+  listener_ = std::make_unique<Listener>(status_, topic_name_);
+  fdds::Topic* topic = node_->topic(topic_name_, type);
+  const fdds::StatusMask mask = fdds::StatusMask::publication_matched() << fdds::StatusMask::offered_incompatible_qos();
+  writer_ = node_->publisher()->create_datawriter(topic, qos_.writer_qos(), listener_.get(), mask);
+  if (!writer_) throw std::runtime_error("cannot create a DDS writer on " + topic_name_ + " (" + qos_.describe() + ")");
+}
+
+WriterEndpoint::~WriterEndpoint()
+{
+  if (writer_) node_->publisher()->delete_datawriter(writer_);
+}
+
+class ReaderEndpoint::Listener : public fdds::DataReaderListener {
+ public:
+  Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data)
+      : status_(std::move(status)), topic_(std::move(topic)), on_data_(std::move(on_data)) {}
+
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override
+  {
+    status_->on_matched_changed(info.current_count);
+  }
+
+  void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) override
+  {
+    const std::string policy = qos_policy_name(s.last_policy_id);
+    std::cerr << "[dds] incompatible QoS on " << topic_ << " (reader): a writer offers less than requested: "
+              << policy << "\n";
+    status_->on_incompatible(policy);
+  }
+
+  void on_data_available(fdds::DataReader*) override
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (alive_ && on_data_) on_data_();
+  }
+
+  // After this returns, on_data_ is never called again.
+  void stop()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    alive_ = false;
+  }
+
+ private:
+  std::shared_ptr<EndpointStatus> status_;
+  std::string topic_;
+  std::function<void()> on_data_;
+  std::mutex mutex_;
+  bool alive_ = true;
+};
+
+ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type,
+                               QosPreset qos, std::function<void()> on_data)
+    : node_(std::move(node)),
+      status_(std::make_shared<EndpointStatus>()),
+      topic_name_(std::move(topic_name)),
+      qos_(qos)
+{
+  const bool has_callback = static_cast<bool>(on_data);
+  listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data));
+  fdds::Topic* topic = node_->topic(topic_name_, type);
+  fdds::StatusMask mask = fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos();
+  if (has_callback) mask << fdds::StatusMask::data_available();
+  reader_ = node_->subscriber()->create_datareader(topic, qos_.reader_qos(), listener_.get(), mask);
+  if (!reader_) throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")");
+}
+
+ReaderEndpoint::~ReaderEndpoint()
+{
+  listener_->stop();
+  if (reader_) node_->subscriber()->delete_datareader(reader_);
+}
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,131 @@
+// Type-erased DDS endpoints: the matching, incompatible-QoS and data-available bookkeeping that
+// Publisher<Msg> and Subscription<Msg> share. Only this layer touches Fast DDS entities.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include "dds/qos.hpp"
+
+#include <memory>
+
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace eprosima::fastdds::dds {
+class DataWriter;
+class DataReader;
+}  // namespace eprosima::fastdds::dds
+
+namespace curvetrack::dds {
+
+class NodeCore;
+
+// What a typed endpoint tells its untyped base about the message type.
+struct TypeInfo {
+  std::string type_name;                                     // e.g. "curvetrack_msgs::msg::Path"
+  std::function<eprosima::fastdds::dds::TypeSupport()> make;  // a fresh TypeSupport of that type
+};
+
+// What the middleware tells about one received sample.
+struct MessageInfo {
+  int64_t source_timestamp_ns = 0;     // when the writer wrote it (writer's clock)
+  int64_t reception_timestamp_ns = 0;  // when it arrived here
+  uint64_t publisher_id = 0;           // hash of the writer's GUID: tells writers apart
+};
+
+// Counters and status common to writers and readers.
+class EndpointStatus {
+ public:
+  size_t matched() const { return matched_.load(); }
+  uint64_t incompatible_qos_count() const { return incompatible_.load(); }
+  std::string last_incompatible_policy() const;
+
+  // Waits until at least n remote endpoints are matched. False on timeout.
+  bool wait_for_matched(size_t n, std::chrono::milliseconds timeout) const;
+
+  // Called from the middleware's listener threads.
+  void on_matched_changed(int current_count);
+  void on_incompatible(const std::string& policy);
+
+ private:
+  std::atomic<size_t> matched_{0};
+  std::atomic<uint64_t> incompatible_{0};
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::string last_policy_;
+};
+
+class WriterEndpoint {
+ public:
+  virtual ~WriterEndpoint();
+  WriterEndpoint(const WriterEndpoint&) = delete;
+  WriterEndpoint& operator=(const WriterEndpoint&) = delete;
+  const std::string& topic_name() const { return topic_name_; }  // ROS 2 name, e.g. "/uav1/state"
+  const QosPreset& qos() const { return qos_; }
+  const EndpointStatus& status() const { return *status_; }
+  size_t matched_count() const { return status_->matched(); }
+  bool wait_for_subscribers(size_t n, std::chrono::milliseconds timeout) const
+  {
+    return status_->wait_for_matched(n, timeout);
+  }
+  uint64_t published_count() const { return published_.load(); }
+
+ protected:
+  // Creates the DDS writer (throws std::runtime_error if Fast DDS refuses).
+  WriterEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type, QosPreset qos);
+  bool write_untyped(void* data);
+
+ private:
+  class Listener;
+  std::shared_ptr<NodeCore> node_;  // keeps the participant alive while this endpoint exists
+  std::shared_ptr<EndpointStatus> status_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::string topic_name_;
+  QosPreset qos_;
+  std::atomic<uint64_t> published_{0};
+};
+
+class ReaderEndpoint {
+ public:
+  virtual ~ReaderEndpoint();
+  ReaderEndpoint(const ReaderEndpoint&) = delete;
+  ReaderEndpoint& operator=(const ReaderEndpoint&) = delete;
+  const std::string& topic_name() const { return topic_name_; }
+  const QosPreset& qos() const { return qos_; }
+  const EndpointStatus& status() const { return *status_; }
+  size_t matched_count() const { return status_->matched(); }
+  bool wait_for_publishers(size_t n, std::chrono::milliseconds timeout) const
+  {
+    return status_->wait_for_matched(n, timeout);
+  }
+  uint64_t received_count() const { return received_.load(); }
+
+ protected:
+  // Creates the DDS reader. on_data (may be empty) runs on the middleware's listener thread
+  // whenever samples arrive; it is never called after this endpoint's destructor started.
+  ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type, QosPreset qos,
+                 std::function<void()> on_data);
+  // Takes one valid sample into data (of the reader's type). False if none is waiting.
+  bool take_untyped(void* data, MessageInfo* info);
+  // Blocks until a sample is waiting or the timeout passes.
+  bool wait_for_data(std::chrono::milliseconds timeout);
+  void count_received() { received_.fetch_add(1); }
+
+ private:
+  class Listener;
+  std::shared_ptr<NodeCore> node_;
+  std::shared_ptr<EndpointStatus> status_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::string topic_name_;
+  QosPreset qos_;
+  std::atomic<uint64_t> received_{0};
+};
+
+}  // namespace curvetrack::dds

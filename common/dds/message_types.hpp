@@ -1,0 +1,104 @@
+// Every topic type of the contract (idl/), with what the DDS layer needs to know about it:
+// its generated PubSubType, its DDS type name and its TypeObject registration.
+#pragma once
+
+#include <mutex>
+
+#include "curvetrack_msgs/AirspeedPubSubTypes.h"
+#include "curvetrack_msgs/AirspeedTypeObject.h"
+#include "curvetrack_msgs/ClockPubSubTypes.h"
+#include "curvetrack_msgs/ClockTypeObject.h"
+#include "curvetrack_msgs/ControlCommandPubSubTypes.h"
+#include "curvetrack_msgs/ControlCommandTypeObject.h"
+#include "curvetrack_msgs/DiagnosticsPubSubTypes.h"
+#include "curvetrack_msgs/DiagnosticsTypeObject.h"
+#include "curvetrack_msgs/GnssPubSubTypes.h"
+#include "curvetrack_msgs/GnssTypeObject.h"
+#include "curvetrack_msgs/ImuPubSubTypes.h"
+#include "curvetrack_msgs/ImuTypeObject.h"
+#include "curvetrack_msgs/IrlSamplePubSubTypes.h"
+#include "curvetrack_msgs/IrlSampleTypeObject.h"
+#include "curvetrack_msgs/LearnerStatusPubSubTypes.h"
+#include "curvetrack_msgs/LearnerStatusTypeObject.h"
+#include "curvetrack_msgs/MissionRequestPubSubTypes.h"
+#include "curvetrack_msgs/MissionRequestTypeObject.h"
+#include "curvetrack_msgs/PathPubSubTypes.h"
+#include "curvetrack_msgs/PathTypeObject.h"
+#include "curvetrack_msgs/PolicyPubSubTypes.h"
+#include "curvetrack_msgs/PolicyTypeObject.h"
+#include "curvetrack_msgs/SimCommandPubSubTypes.h"
+#include "curvetrack_msgs/SimCommandTypeObject.h"
+#include "curvetrack_msgs/SimTruthPubSubTypes.h"
+#include "curvetrack_msgs/SimTruthTypeObject.h"
+#include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
+#include "curvetrack_msgs/TrackingStatusTypeObject.h"
+#include "curvetrack_msgs/VehicleStatePubSubTypes.h"
+#include "curvetrack_msgs/VehicleStateTypeObject.h"
+
+namespace curvetrack::dds {
+
+// Specialised below for each topic type; a type without one is not a topic of the contract.
+template <class Msg>
+struct MessageTraits;
+
+#define CURVETRACK_DDS_MESSAGE(Type)                                              \
+  template <>                                                                     \
+  struct MessageTraits<curvetrack_msgs::msg::Type> {                              \
+    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                    \
+    static constexpr const char* kTypeName = "curvetrack_msgs::msg::" #Type;     \
+    static constexpr const char* kIdlFile = #Type ".idl";                         \
+    /* TypeObjects let tools (topic echo, other vendors) introspect the type. */  \
+    static void register_type_object()                                            \
+    {                                                                             \
+      static std::once_flag once;                                                 \
+      std::call_once(once, [] { ::register##Type##Types(); });                    \
+    }                                                                             \
+  };
+
+CURVETRACK_DDS_MESSAGE(Airspeed)
+CURVETRACK_DDS_MESSAGE(Clock)
+CURVETRACK_DDS_MESSAGE(ControlCommand)
+CURVETRACK_DDS_MESSAGE(Diagnostics)
+CURVETRACK_DDS_MESSAGE(Gnss)
+CURVETRACK_DDS_MESSAGE(Imu)
+CURVETRACK_DDS_MESSAGE(IrlSample)
+CURVETRACK_DDS_MESSAGE(LearnerStatus)
+CURVETRACK_DDS_MESSAGE(MissionRequest)
+CURVETRACK_DDS_MESSAGE(Path)
+CURVETRACK_DDS_MESSAGE(Policy)
+CURVETRACK_DDS_MESSAGE(SimCommand)
+CURVETRACK_DDS_MESSAGE(SimTruth)
+CURVETRACK_DDS_MESSAGE(TrackingStatus)
+CURVETRACK_DDS_MESSAGE(VehicleState)
+
+#undef CURVETRACK_DDS_MESSAGE
+
+template <class Msg>
+struct MessageTag {
+  using type = Msg;
+};
+
+// Calls fn(MessageTag<Msg>{}) for every topic type — for tools that handle all of them
+// (recorder, topic CLI, integration tests):
+//   for_each_message_type([&](auto tag) { using Msg = typename decltype(tag)::type; ... });
+template <class Fn>
+void for_each_message_type(Fn&& fn)
+{
+  fn(MessageTag<curvetrack_msgs::msg::Airspeed>{});
+  fn(MessageTag<curvetrack_msgs::msg::Clock>{});
+  fn(MessageTag<curvetrack_msgs::msg::ControlCommand>{});
+  fn(MessageTag<curvetrack_msgs::msg::Diagnostics>{});
+  fn(MessageTag<curvetrack_msgs::msg::Gnss>{});
+  fn(MessageTag<curvetrack_msgs::msg::Imu>{});
+  fn(MessageTag<curvetrack_msgs::msg::IrlSample>{});
+  fn(MessageTag<curvetrack_msgs::msg::LearnerStatus>{});
+  fn(MessageTag<curvetrack_msgs::msg::MissionRequest>{});
+  fn(MessageTag<curvetrack_msgs::msg::Path>{});
+  fn(MessageTag<curvetrack_msgs::msg::Policy>{});
+  fn(MessageTag<curvetrack_msgs::msg::SimCommand>{});
+  fn(MessageTag<curvetrack_msgs::msg::SimTruth>{});
+  fn(MessageTag<curvetrack_msgs::msg::TrackingStatus>{});
+  fn(MessageTag<curvetrack_msgs::msg::VehicleState>{});
+}
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,74 @@
+// A node: one DDS participant with a ROS 2 style name and namespace, and typed publishers and
+// subscriptions created from ROS 2 topic names and the contract's QoS presets.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "dds/message_types.hpp"
+#include "dds/publisher.hpp"
+#include "dds/subscription.hpp"
+
+namespace curvetrack::dds {
+
+struct NodeOptions {
+  std::string name;           // node name, e.g. "controller" (ROS 2 rules)
+  std::string ns = "/";       // namespace, e.g. "/uav1"
+  int domain_id = -1;         // DDS domain; -1: ROS_DOMAIN_ID from the environment, else 0
+  std::string profile_file;   // Fast DDS XML profile; empty: see load_profile()
+};
+
+class Node {
+ public:
+  // Throws curvetrack::InputError for a bad name, namespace, domain or profile file, and
+  // std::runtime_error if Fast DDS cannot create the participant.
+  explicit Node(NodeOptions options);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  const std::string& name() const { return options_.name; }
+  const std::string& ns() const { return options_.ns; }
+  std::string fully_qualified_name() const;  // "/uav1/controller"
+  int domain_id() const { return options_.domain_id; }
+  const std::string& profile() const { return profile_; }
+
+  // "state" -> "/uav1/state"; "/clock" stays. Throws InputError for an invalid name.
+  std::string resolve_topic_name(const std::string& name) const;
+
+  template <class Msg>
+  std::unique_ptr<Publisher<Msg>> create_publisher(const std::string& topic, const QosPreset& qos)
+  {
+    return std::unique_ptr<Publisher<Msg>>(new Publisher<Msg>(core_, resolve_topic_name(topic), qos));
+  }
+
+  // Callback style: callback runs on a middleware thread for every sample, in order.
+  template <class Msg>
+  std::unique_ptr<Subscription<Msg>> create_subscription(
+      const std::string& topic, const QosPreset& qos,
+      typename Subscription<Msg>::Callback callback)
+  {
+    return std::unique_ptr<Subscription<Msg>>(
+        new Subscription<Msg>(core_, resolve_topic_name(topic), qos, std::move(callback)));
+  }
+
+  // Take style: the owner calls take()/wait_for_message().
+  template <class Msg>
+  std::unique_ptr<Subscription<Msg>> create_subscription(const std::string& topic, const QosPreset& qos)
+  {
+    return create_subscription<Msg>(topic, qos, typename Subscription<Msg>::Callback{});
+  }
+
+  // For tools that need the raw participant (topic CLI, recorder): use with care.
+  eprosima::fastdds::dds::DomainParticipant* participant() const;
+  std::shared_ptr<NodeCore> core() const { return core_; }
+
+ private:
+  NodeOptions options_;
+  std::string profile_;
+  std::shared_ptr<NodeCore> core_;
+};
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,43 @@
+// The participant behind a Node, shared with the node's endpoints so that it outlives them.
+// Internal to the DDS layer.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "dds/endpoint.hpp"
+
+namespace curvetrack::dds {
+
+class NodeCore {
+ public:
+  NodeCore(int domain_id, const std::string& participant_name);
+  ~NodeCore();
+  NodeCore(const NodeCore&) = delete;
+  NodeCore& operator=(const NodeCore&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+
+  // The DDS topic for a resolved ROS name ("/uav1/state" -> "rt/uav1/state"), created on first
+  // use with its type registered. Throws std::runtime_error if the name is taken by another type.
+  eprosima::fastdds::dds::Topic* topic(const std::string& ros_name, const TypeInfo& type);
+
+ private:
+  std::mutex mutex_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::set<std::string> registered_types_;
+};
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,72 @@
+#include "dds/qos.hpp"
+
+#include <fastdds/dds/core/policy/QosPolicies.hpp>
+
+namespace curvetrack::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+template <class Qos>
+void apply(const QosPreset& preset, Qos& qos)
+{
+  qos.reliability().kind = preset.reliability == QosPreset::Reliability::kReliable
+                               ? fdds::RELIABLE_RELIABILITY_QOS
+                               : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = preset.durability == QosPreset::Durability::kTransientLocal
+                              ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                              : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = preset.depth;
+  // Resource limits must hold the history, or Fast DDS refuses to create the endpoint.
+  if (qos.resource_limits().max_samples > 0 && qos.resource_limits().max_samples < preset.depth)
+    qos.resource_limits().max_samples = preset.depth;
+}
+
+}  // namespace
+
+fdds::DataWriterQos QosPreset::writer_qos() const
+{
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  apply(*this, qos);
+  // Synchronous publication: the lowest latency for the small messages of the contract.
+  qos.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
+  return qos;
+}
+
+fdds::DataReaderQos QosPreset::reader_qos() const
+{
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  apply(*this, qos);
+  return qos;
+}
+
+std::string QosPreset::describe() const
+{
+  std::string out = reliability == Reliability::kReliable ? "reliable" : "best_effort";
+  out += durability == Durability::kTransientLocal ? ", transient_local" : ", volatile";
+  out += ", keep_last " + std::to_string(depth);
+  return out;
+}
+
+std::string qos_policy_name(uint32_t policy_id)
+{
+  switch (policy_id) {
+    case fdds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case fdds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case fdds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case fdds::HISTORY_QOS_POLICY_ID: return "HISTORY";
+    case fdds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case fdds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case fdds::PARTITION_QOS_POLICY_ID: return "PARTITION";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case fdds::TYPECONSISTENCYENFORCEMENT_QOS_POLICY_ID: return "TYPE_CONSISTENCY_ENFORCEMENT";
+    default: return "POLICY_" + std::to_string(policy_id);
+  }
+}
+
+}  // namespace curvetrack::dds

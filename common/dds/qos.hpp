@@ -1,0 +1,44 @@
+// The QoS presets of the topic contract (ARCHITECTURE.md), one place to map them onto Fast DDS.
+#pragma once
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/qos/TopicQos.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace curvetrack::dds {
+
+struct QosPreset {
+  enum class Reliability { kBestEffort, kReliable };
+  enum class Durability { kVolatile, kTransientLocal };
+
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int32_t depth = 10;  // history keep_last depth
+
+  // Sensor data: best effort, keep_last 5 — a lost sample is replaced by the next one.
+  static QosPreset sensor() { return {Reliability::kBestEffort, Durability::kVolatile, 5}; }
+  // Commands, state, status: reliable, keep_last depth.
+  static QosPreset reliable(int32_t depth = 10) { return {Reliability::kReliable, Durability::kVolatile, depth}; }
+  // Latched: the last sample is kept for late joiners (path, policy).
+  static QosPreset latched() { return {Reliability::kReliable, Durability::kTransientLocal, 1}; }
+  // IRL samples: reliable with a deep history so a slow learner loses nothing.
+  static QosPreset samples() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
+
+  eprosima::fastdds::dds::DataWriterQos writer_qos() const;
+  eprosima::fastdds::dds::DataReaderQos reader_qos() const;
+
+  // "reliable, transient_local, keep_last 1" — for logs, tools and recordings.
+  std::string describe() const;
+  bool operator==(const QosPreset& o) const
+  {
+    return reliability == o.reliability && durability == o.durability && depth == o.depth;
+  }
+};
+
+// Name of a Fast DDS QoS policy id (as reported by incompatible-QoS statuses), e.g. "RELIABILITY".
+std::string qos_policy_name(uint32_t policy_id);
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,50 @@
+// A typed subscription over one topic of the contract, in callback or take style.
+#pragma once
+
+#include <functional>
+
+#include "dds/endpoint.hpp"
+#include "dds/publisher.hpp"
+
+namespace curvetrack::dds {
+
+namespace detail {
+// Holds the callback in a base that is built before the reader exists and destroyed after it is
+// gone, so a sample arriving during construction (e.g. a latched one) finds a callback.
+template <class Msg>
+struct CallbackHolder {
+  std::function<void(const Msg&, const MessageInfo&)> callback;
+};
+}  // namespace detail
+
+template <class Msg>
+class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint {
+ public:
+  using Callback = std::function<void(const Msg&, const MessageInfo&)>;
+
+  // Take style (also usable alongside a callback, which then races for samples: don't).
+  // Thread-safe. False if no sample is waiting.
+  bool take(Msg& out, MessageInfo* info = nullptr) { return take_untyped(&out, info); }
+
+  // Blocks until a sample is waiting or the timeout passes.
+  bool wait_for_message(std::chrono::milliseconds timeout) { return wait_for_data(timeout); }
+
+ private:
+  friend class Node;
+  Subscription(std::shared_ptr<NodeCore> core, std::string topic, const QosPreset& qos, Callback callback)
+      : detail::CallbackHolder<Msg>{std::move(callback)},
+        ReaderEndpoint(std::move(core), std::move(topic), type_info<Msg>(), qos,
+                       this->callback ? std::function<void()>([this] { drain(); }) : std::function<void()>{})
+  {
+  }
+
+  // Runs on the listener thread (serialised by the base): hand every waiting sample over.
+  void drain()
+  {
+    Msg msg;
+    MessageInfo info;
+    while (take_untyped(&msg, &info)) this->callback(msg, info);
+  }
+};
+
+}  // namespace curvetrack::dds

@@ -1,0 +1,10 @@
+# Integration tests: real executables talking over Fast DDS on the localhost profile.
+add_executable(curvetrack-dds-probe dds_probe.cpp)
+target_link_libraries(curvetrack-dds-probe PRIVATE curvetrack_dds curvetrack_test_support)
+
+curvetrack_add_gtest(test_integration_dds
+  SOURCES test_dds_contract.cpp
+  DEPS curvetrack_dds curvetrack_test_process
+  LABELS integration
+  TIMEOUT 120)
+add_dependencies(test_integration_dds curvetrack-dds-probe)

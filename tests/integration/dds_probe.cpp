@@ -1,0 +1,262 @@
+// curvetrack-dds-probe: a test and demo peer that publishes or receives deterministic samples of
+// every topic type over Fast DDS, so integration tests can prove cross-process traffic.
+//
+//   curvetrack-dds-probe talk   [options]   publish samples of the chosen types
+//   curvetrack-dds-probe listen [options]   receive them and compare field for field
+// Options: --types all|Name,Name  --qos sensor|reliable|latched|samples  --seed N  --count N
+//          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
+//          --expect-incompatible  --stay
+//          --dds-profile FILE
+// Prints one line per event ("published Path 0", "equal Path 0", "incompatible Path RELIABILITY")
+// and exits 0 on success, 1 on a mismatch or timeout, 2 on bad arguments.
+#include <chrono>
+#include <condition_variable>
+#include <thread>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/input_error.hpp"
+#include "dds/node.hpp"
+#include "dds/shutdown.hpp"
+#include "support/sample_messages.hpp"
+
+namespace dds = curvetrack::dds;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Options {
+  std::string mode;
+  std::set<std::string> types;  // empty: all
+  std::string qos = "reliable";
+  uint32_t seed = 1;
+  int count = 1;
+  std::string ns = "/probe";
+  int wait_subscribers = 0;
+  int wait_publishers = 0;
+  std::string go_file;
+  int timeout_ms = 10000;
+  bool expect_incompatible = false;
+  bool stay = false;
+  std::string profile;
+};
+
+[[noreturn]] void usage_error(const std::string& why)
+{
+  std::cerr << "curvetrack-dds-probe: " << why << "\nusage: curvetrack-dds-probe talk|listen [--types all|A,B] "
+            << "[--qos sensor|reliable|latched|samples] [--seed N] [--count N] [--ns NS] [--wait-subscribers N] "
+            << "[--wait-publishers N] [--go-file FILE] [--timeout-ms N] [--expect-incompatible] [--stay] [--dds-profile FILE]\n";
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  if (argc < 2) usage_error("missing mode");
+  o.mode = argv[1];
+  if (o.mode != "talk" && o.mode != "listen") usage_error("unknown mode '" + o.mode + "'");
+  auto value = [&](int& i) -> std::string {
+    if (i + 1 >= argc) usage_error(std::string(argv[i]) + " needs a value");
+    return argv[++i];
+  };
+  auto integer = [&](int& i) -> long {
+    const std::string v = value(i);
+    try {
+      size_t used = 0;
+      long n = std::stol(v, &used);
+      if (used != v.size() || n < 0) throw std::invalid_argument(v);
+      return n;
+    } catch (const std::exception&) {
+      usage_error(std::string(argv[i - 1]) + " needs a non-negative integer, got '" + v + "'");
+    }
+  };
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--types") {
+      std::stringstream list(value(i));
+      for (std::string t; std::getline(list, t, ',');)
+        if (t != "all") o.types.insert(t);
+    } else if (a == "--qos") o.qos = value(i);
+    else if (a == "--seed") o.seed = static_cast<uint32_t>(integer(i));
+    else if (a == "--count") o.count = static_cast<int>(integer(i));
+    else if (a == "--ns") o.ns = value(i);
+    else if (a == "--wait-subscribers") o.wait_subscribers = static_cast<int>(integer(i));
+    else if (a == "--wait-publishers") o.wait_publishers = static_cast<int>(integer(i));
+    else if (a == "--go-file") o.go_file = value(i);
+    else if (a == "--timeout-ms") o.timeout_ms = static_cast<int>(integer(i));
+    else if (a == "--expect-incompatible") o.expect_incompatible = true;
+    else if (a == "--stay") o.stay = true;
+    else if (a == "--dds-profile") o.profile = value(i);
+    else usage_error("unknown option '" + a + "'");
+  }
+  if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples")
+    usage_error("--qos must be sensor, reliable, latched or samples, got '" + o.qos + "'");
+  return o;
+}
+
+dds::QosPreset preset(const std::string& name)
+{
+  if (name == "sensor") return dds::QosPreset::sensor();
+  if (name == "latched") return dds::QosPreset::latched();
+  if (name == "samples") return dds::QosPreset::samples();
+  return dds::QosPreset::reliable(10);
+}
+
+std::string short_name(const char* type_name)
+{
+  const std::string t = type_name;
+  return t.substr(t.rfind("::") + 2);
+}
+
+std::mutex out_mutex;
+void say(const std::string& line)
+{
+  std::lock_guard<std::mutex> lock(out_mutex);
+  std::cout << line << std::endl;
+}
+
+bool wanted(const Options& o, const std::string& type) { return o.types.empty() || o.types.count(type) > 0; }
+
+int talk(const Options& o, dds::Node& node)
+{
+  std::vector<std::shared_ptr<dds::WriterEndpoint>> writers;
+  std::vector<std::function<void(int)>> publish;
+  dds::for_each_message_type([&](auto tag) {
+    using Msg = typename decltype(tag)::type;
+    const std::string type = short_name(dds::MessageTraits<Msg>::kTypeName);
+    if (!wanted(o, type)) return;
+    std::shared_ptr<dds::Publisher<Msg>> pub = node.create_publisher<Msg>(type, preset(o.qos));
+    writers.push_back(pub);
+    publish.push_back([pub, type, &o](int k) {
+      if (!pub->publish(curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k))))
+        say("publish-failed " + type + " " + std::to_string(k));
+      else
+        say("published " + type + " " + std::to_string(k));
+    });
+  });
+  if (writers.empty()) usage_error("--types selects no known type");
+  if (o.wait_subscribers > 0) {
+    for (auto& w : writers) {
+      if (!w->wait_for_subscribers(static_cast<size_t>(o.wait_subscribers), std::chrono::milliseconds(o.timeout_ms))) {
+        say("timeout waiting for subscribers on " + w->topic_name());
+        return 1;
+      }
+    }
+    say("matched");
+  }
+  // Matching is seen by each side on its own: a volatile reader that has not yet matched this
+  // writer would miss the samples. With --go-file the test says when the readers are matched.
+  if (!o.go_file.empty()) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(o.timeout_ms);
+    while (!std::ifstream(o.go_file).good()) {
+      if (std::chrono::steady_clock::now() > deadline || dds::Shutdown::requested()) {
+        say("timeout waiting for " + o.go_file);
+        return 1;
+      }
+      std::this_thread::sleep_for(2ms);
+    }
+  }
+  for (int k = 0; k < o.count; ++k)
+    for (auto& p : publish) p(k);
+  say("done");
+  if (o.stay) dds::Shutdown::wait();
+  // Give reliable readers the chance to acknowledge before the writers go away.
+  return 0;
+}
+
+int listen(const Options& o, dds::Node& node)
+{
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::map<std::string, int> equal;  // type -> samples received equal
+  bool mismatch = false;
+  std::vector<std::shared_ptr<dds::ReaderEndpoint>> readers;
+  dds::for_each_message_type([&](auto tag) {
+    using Msg = typename decltype(tag)::type;
+    const std::string type = short_name(dds::MessageTraits<Msg>::kTypeName);
+    if (!wanted(o, type)) return;
+    equal[type] = 0;
+    readers.push_back(node.create_subscription<Msg>(type, preset(o.qos), [&, type](const Msg& msg, const dds::MessageInfo&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      const int k = equal[type];
+      if (msg == curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k))) {
+        say("equal " + type + " " + std::to_string(k));
+        equal[type] = k + 1;
+      } else {
+        say("MISMATCH " + type + " " + std::to_string(k));
+        mismatch = true;
+      }
+      cv.notify_all();
+    }));
+  });
+  if (readers.empty()) usage_error("--types selects no known type");
+  say("listening");
+  if (o.wait_publishers > 0) {
+    for (auto& r : readers) {
+      if (!r->wait_for_publishers(static_cast<size_t>(o.wait_publishers), std::chrono::milliseconds(o.timeout_ms))) {
+        say("timeout waiting for publishers on " + r->topic_name());
+        return 1;
+      }
+    }
+    say("matched");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(o.timeout_ms);
+  if (o.expect_incompatible) {
+    while (std::chrono::steady_clock::now() < deadline && !dds::Shutdown::requested()) {
+      for (auto& r : readers) {
+        if (r->status().incompatible_qos_count() > 0) {
+          say("incompatible " + r->topic_name() + " " + r->status().last_incompatible_policy());
+          return 0;
+        }
+      }
+      std::this_thread::sleep_for(10ms);  // polling a status counter, bounded by the deadline
+    }
+    say("timeout: no incompatible QoS reported");
+    return 1;
+  }
+  std::unique_lock<std::mutex> lock(mutex);
+  const bool complete = cv.wait_until(lock, deadline, [&] {
+    if (mismatch || dds::Shutdown::requested()) return true;
+    for (auto& [type, n] : equal)
+      if (n < o.count) return false;
+    return true;
+  });
+  if (mismatch) return 1;
+  if (!complete) {
+    for (auto& [type, n] : equal)
+      if (n < o.count) say("missing " + type + " got " + std::to_string(n) + " of " + std::to_string(o.count));
+    return 1;
+  }
+  say("all-equal");
+  lock.unlock();
+  if (o.stay) dds::Shutdown::wait();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  dds::Shutdown::install();
+  const Options o = parse(argc, argv);
+  try {
+    dds::Node node(dds::NodeOptions{o.mode == "talk" ? "talker" : "listener", o.ns, -1, o.profile});
+    const int rc = o.mode == "talk" ? talk(o, node) : listen(o, node);
+    say("exiting");
+    return rc;
+  } catch (const curvetrack::InputError& e) {
+    std::cerr << "curvetrack-dds-probe: " << e.what() << "\n";
+    return curvetrack::InputError::kExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << "curvetrack-dds-probe: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,147 @@
+#include "support/process.hpp"
+
+#include <signal.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace curvetrack::test {
+
+int test_domain_id()
+{
+  if (const char* forced = std::getenv("CURVETRACK_TEST_DOMAIN_ID")) return std::atoi(forced);
+  return 20 + static_cast<int>(getpid() % 200);
+}
+
+std::string bin(const std::string& name) { return std::string(CURVETRACK_BIN_DIR) + "/" + name; }
+
+std::string make_temp_dir(const std::string& prefix)
+{
+  std::string pattern = "/tmp/" + prefix + "-XXXXXX";
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
+  return buf.data();
+}
+
+namespace {
+std::string read_file(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+ChildProcess::ChildProcess(std::vector<std::string> argv, std::map<std::string, std::string> extra_env)
+    : argv_(std::move(argv))
+{
+  const std::string dir = make_temp_dir("curvetrack-proc");
+  stdout_path_ = dir + "/stdout";
+  stderr_path_ = dir + "/stderr";
+
+  std::map<std::string, std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const char* eq = std::strchr(*e, '=');
+    if (eq) env[std::string(*e, static_cast<size_t>(eq - *e))] = eq + 1;
+  }
+  env["ROS_DOMAIN_ID"] = std::to_string(test_domain_id());
+  for (auto& [k, v] : extra_env) env[k] = v;
+  std::vector<std::string> env_strings;
+  for (auto& [k, v] : env) env_strings.push_back(k + "=" + v);
+  std::vector<char*> envp;
+  for (auto& s : env_strings) envp.push_back(s.data());
+  envp.push_back(nullptr);
+  std::vector<char*> args;
+  for (auto& a : argv_) args.push_back(a.data());
+  args.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, stdout_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
+  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv_[0] + ": " + std::strerror(rc));
+}
+
+ChildProcess::~ChildProcess()
+{
+  if (pid_ > 0 && running()) {
+    ::kill(-pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+}
+
+bool ChildProcess::running()
+{
+  if (exit_code_) return false;
+  int status = 0;
+  const pid_t r = waitpid(pid_, &status, WNOHANG);
+  if (r == 0) return true;
+  if (r == pid_) exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  else exit_code_ = -1;
+  return false;
+}
+
+void ChildProcess::signal(int sig)
+{
+  if (pid_ > 0 && running()) ::kill(-pid_, sig);
+}
+
+std::optional<int> ChildProcess::wait_for_exit(std::chrono::milliseconds timeout)
+{
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (running()) {
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return exit_code_;
+}
+
+bool ChildProcess::wait_for_output(const std::string& needle, std::chrono::milliseconds timeout, bool from_stderr)
+{
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if ((from_stderr ? errors() : output()).find(needle) != std::string::npos) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (!running()) {  // one last look: the line may have landed just before the exit
+      return (from_stderr ? errors() : output()).find(needle) != std::string::npos;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::string ChildProcess::output() const { return read_file(stdout_path_); }
+std::string ChildProcess::errors() const { return read_file(stderr_path_); }
+
+std::string ChildProcess::describe() const
+{
+  std::string cmd;
+  for (auto& a : argv_) cmd += a + " ";
+  std::string status = exit_code_ ? "exited " + std::to_string(*exit_code_) : "running";
+  return "$ " + cmd + "\n[" + status + "]\n--- stdout ---\n" + output() + "--- stderr ---\n" + errors();
+}
+
+}  // namespace curvetrack::test
