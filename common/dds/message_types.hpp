@@ -12,6 +12,8 @@
 #include "curvetrack_msgs/ControlCommandTypeObject.h"
 #include "curvetrack_msgs/DiagnosticsPubSubTypes.h"
 #include "curvetrack_msgs/DiagnosticsTypeObject.h"
+#include "curvetrack_msgs/EpisodeStartPubSubTypes.h"
+#include "curvetrack_msgs/EpisodeStartTypeObject.h"
 #include "curvetrack_msgs/GnssPubSubTypes.h"
 #include "curvetrack_msgs/GnssTypeObject.h"
 #include "curvetrack_msgs/ImuPubSubTypes.h"
@@ -59,6 +61,7 @@ CURVETRACK_DDS_MESSAGE(Airspeed)
 CURVETRACK_DDS_MESSAGE(Clock)
 CURVETRACK_DDS_MESSAGE(ControlCommand)
 CURVETRACK_DDS_MESSAGE(Diagnostics)
+CURVETRACK_DDS_MESSAGE(EpisodeStart)
 CURVETRACK_DDS_MESSAGE(Gnss)
 CURVETRACK_DDS_MESSAGE(Imu)
 CURVETRACK_DDS_MESSAGE(IrlSample)
@@ -88,6 +91,7 @@ void for_each_message_type(Fn&& fn)
   fn(MessageTag<curvetrack_msgs::msg::Clock>{});
   fn(MessageTag<curvetrack_msgs::msg::ControlCommand>{});
   fn(MessageTag<curvetrack_msgs::msg::Diagnostics>{});
+  fn(MessageTag<curvetrack_msgs::msg::EpisodeStart>{});
   fn(MessageTag<curvetrack_msgs::msg::Gnss>{});
   fn(MessageTag<curvetrack_msgs::msg::Imu>{});
   fn(MessageTag<curvetrack_msgs::msg::IrlSample>{});

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include "dds/message_types.hpp"
 #include "support/process.hpp"
 
 using curvetrack::test::bin;
@@ -53,9 +54,13 @@ TEST(DdsContract, EveryTypeCrossesProcessesFieldForField)
   ASSERT_TRUE(rc.has_value()) << listener.describe();
   EXPECT_EQ(*rc, 0) << listener.describe() << talker.describe();
   const std::string out = listener.output();
-  for (const char* type : {"Airspeed", "Clock", "ControlCommand", "Diagnostics", "Gnss", "Imu", "IrlSample",
-                           "LearnerStatus", "MissionRequest", "Path", "Policy", "SimCommand", "SimTruth",
-                           "TrackingStatus", "VehicleState"}) {
+  std::vector<std::string> types;  // every topic type of idl/, from the DDS layer's own list
+  curvetrack::dds::for_each_message_type([&](auto tag) {
+    const std::string name = curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kTypeName;
+    types.push_back(name.substr(name.rfind("::") + 2));
+  });
+  ASSERT_EQ(types.size(), 16u);
+  for (const std::string& type : types) {
     for (int k = 0; k < 3; ++k)
       EXPECT_NE(out.find(std::string("equal ") + type + " " + std::to_string(k)), std::string::npos)
           << type << " sample " << k << " not received equal\n" << out;

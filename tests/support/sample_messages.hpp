@@ -11,6 +11,7 @@
 #include "curvetrack_msgs/ControlCommand.h"
 
 #include "curvetrack_msgs/Diagnostics.h"
+#include "curvetrack_msgs/EpisodeStart.h"
 #include "curvetrack_msgs/Gnss.h"
 #include "curvetrack_msgs/Header.h"
 #include "curvetrack_msgs/Imu.h"
@@ -49,6 +50,7 @@ inline void fill(curvetrack_msgs::msg::Clock& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::ControlCommand& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::Counter& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::Diagnostics& m, SampleFiller& f);
+inline void fill(curvetrack_msgs::msg::EpisodeStart& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::Gnss& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::Header& m, SampleFiller& f);
 inline void fill(curvetrack_msgs::msg::Imu& m, SampleFiller& f);
@@ -89,6 +91,7 @@ inline void fill(curvetrack_msgs::msg::ControlCommand& m, SampleFiller& f)
   m.u_w(f.real());
   m.controller(f.text());
   m.policy_version(f.integer<uint32_t>());
+  m.episode(f.integer<uint32_t>());
   m.safe_mode(f.flag());
 }
 
@@ -110,6 +113,23 @@ inline void fill(curvetrack_msgs::msg::Diagnostics& m, SampleFiller& f)
   m.heartbeat(f.integer<uint64_t>());
   m.counters().resize(f.length());
   for (auto& e : m.counters()) fill(e, f);
+}
+
+inline void fill(curvetrack_msgs::msg::EpisodeStart& m, SampleFiller& f)
+{
+  (void)f;
+  fill(m.header(), f);
+  m.vehicle(f.text());
+  m.episode(f.integer<uint32_t>());
+  m.kind(f.integer<uint8_t>());
+  m.path_id(f.integer<uint32_t>());
+  m.s0(f.real());
+  m.x(f.real());
+  m.y(f.real());
+  m.psi(f.real());
+  m.x_e(f.real());
+  m.y_e(f.real());
+  m.psi_e(f.real());
 }
 
 inline void fill(curvetrack_msgs::msg::Gnss& m, SampleFiller& f)
@@ -272,6 +292,7 @@ inline void fill(curvetrack_msgs::msg::SimTruth& m, SampleFiller& f)
   (void)f;
   fill(m.header(), f);
   m.step(f.integer<uint64_t>());
+  m.episode(f.integer<uint32_t>());
   m.x(f.real());
   m.y(f.real());
   m.z(f.real());

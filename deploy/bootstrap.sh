@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# deploy/bootstrap.sh — make this checkout ready to run: install the Debian packages it needs
+# (only those missing), configure once, build (incrementally). Idempotent, and fast when nothing
+# changed. Both README commands go through it.
+#
+#   deploy/bootstrap.sh [--build-dir DIR] [--no-tests] [--quiet]
+#
+# Environment: CURVETRACK_BUILD_DIR (default: build/ in the checkout), CURVETRACK_JOBS (default: nproc).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${CURVETRACK_BUILD_DIR:-$root/build}
+with_tests=ON
+quiet=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build-dir) build_dir=$2; shift 2 ;;
+    --no-tests) with_tests=OFF; shift ;;
+    --quiet) quiet=1; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "bootstrap.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+log() { [ "$quiet" = 1 ] || echo "[bootstrap] $*"; }
+
+# Debian 12 packages: build tools, Fast DDS 2.9.1 and its code generator, the libraries, the test
+# frameworks, and what the launcher, the report and the MCAP reader check use.
+packages=(
+  build-essential cmake pkg-config
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libeigen3-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-yaml
+  iproute2 nftables procps
+)
+# Node.js runs the independent MCAP reader (@mcap/core) in the tests; keep a newer one if present.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  log "installing Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" = 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=${CURVETRACK_JOBS:-$(nproc)}
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  log "configuring $build_dir (Release)"
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCURVETRACK_BUILD_TESTS=$with_tests >/dev/null
+fi
+log "building (-j$jobs; full log in $build_dir/build.log)"
+if ! cmake --build "$build_dir" -j"$jobs" >"$build_dir/build.log" 2>&1; then
+  grep -E "error|Error" "$build_dir/build.log" | head -40 >&2
+  echo "[bootstrap] build failed: see $build_dir/build.log" >&2
+  exit 1
+fi
+log "ready: executables in $build_dir/bin"

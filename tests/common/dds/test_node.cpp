@@ -1,0 +1,92 @@
+// Node construction and in-process publish/subscribe (the cross-process cases are in
+// tests/integration/).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+
+#include "core/input_error.hpp"
+#include "dds/node.hpp"
+
+using curvetrack::InputError;
+using curvetrack::dds::Node;
+using curvetrack::dds::NodeOptions;
+using curvetrack::dds::QosPreset;
+using namespace std::chrono_literals;
+
+namespace {
+NodeOptions options(const std::string& name, const std::string& ns)
+{
+  NodeOptions o;
+  o.name = name;
+  o.ns = ns;
+  o.domain_id = 150 + static_cast<int>(getpid() % 50);
+  return o;
+}
+}  // namespace
+
+TEST(Node, ResolvesRelativeAndAbsoluteTopicNames)
+{
+  Node node(options("controller", "/uav1"));
+  EXPECT_EQ(node.fully_qualified_name(), "/uav1/controller");
+  EXPECT_EQ(node.resolve_topic_name("state"), "/uav1/state");
+  EXPECT_EQ(node.resolve_topic_name("control/command"), "/uav1/control/command");
+  EXPECT_EQ(node.resolve_topic_name("/clock"), "/clock");
+}
+
+TEST(Node, BadNamesAreInputErrors)
+{
+  EXPECT_THROW(Node(options("1controller", "/uav1")), InputError);
+  EXPECT_THROW(Node(options("controller", "/uav1//x")), InputError);
+  Node node(options("controller", "/uav1"));
+  EXPECT_THROW(node.resolve_topic_name("bad name"), InputError);
+  EXPECT_THROW(node.create_publisher<curvetrack_msgs::msg::Clock>("state/", QosPreset::reliable()), InputError);
+}
+
+TEST(Node, BadDomainIsAnInputError)
+{
+  NodeOptions o = options("x", "/");
+  o.domain_id = 500;
+  EXPECT_THROW(Node{o}, InputError);
+}
+
+TEST(Node, SameTopicWithAnotherTypeIsRefused)
+{
+  Node node(options("n", "/t"));
+  auto a = node.create_publisher<curvetrack_msgs::msg::Clock>("topic", QosPreset::reliable());
+  EXPECT_THROW(node.create_publisher<curvetrack_msgs::msg::Path>("topic", QosPreset::reliable()), std::runtime_error);
+}
+
+TEST(Node, PublishesToItsOwnSubscriptionInBothStyles)
+{
+  Node node(options("self", "/loop"));
+  std::mutex m;
+  std::condition_variable cv;
+  int got = 0;
+  auto cb_sub = node.create_subscription<curvetrack_msgs::msg::Clock>(
+      "clock_test", QosPreset::reliable(), [&](const curvetrack_msgs::msg::Clock& msg, const curvetrack::dds::MessageInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        got = msg.clock().sec();
+        cv.notify_all();
+      });
+  auto take_sub = node.create_subscription<curvetrack_msgs::msg::Clock>("clock_test", QosPreset::reliable());
+  auto pub = node.create_publisher<curvetrack_msgs::msg::Clock>("clock_test", QosPreset::reliable());
+  ASSERT_TRUE(pub->wait_for_subscribers(2, 5s));
+  ASSERT_TRUE(take_sub->wait_for_publishers(1, 5s));
+  curvetrack_msgs::msg::Clock c;
+  c.clock().sec(42);
+  ASSERT_TRUE(pub->publish(c));
+  {
+    std::unique_lock<std::mutex> lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, 5s, [&] { return got == 42; }));
+  }
+  ASSERT_TRUE(take_sub->wait_for_message(5s));
+  curvetrack_msgs::msg::Clock out;
+  curvetrack::dds::MessageInfo info;
+  ASSERT_TRUE(take_sub->take(out, &info));
+  EXPECT_EQ(out.clock().sec(), 42);
+  EXPECT_GT(info.reception_timestamp_ns, 0);
+  EXPECT_FALSE(take_sub->take(out));
+  EXPECT_EQ(pub->published_count(), 1u);
+}
