@@ -1,0 +1,5 @@
+# What every service shares on top of the DDS layer: its clock (wall or /clock), its diagnostics
+# publisher with named counters, and the node options from the command line.
+curvetrack_add_library(curvetrack_service
+  SOURCES service_clock.cpp diagnostics.cpp node_options.cpp
+  DEPS curvetrack_dds curvetrack_config curvetrack_time)

@@ -1,0 +1,74 @@
+#include "service/diagnostics.hpp"
+
+#include "dds/time_msg.hpp"
+
+namespace curvetrack::service {
+
+Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period)
+    : service_(std::move(service)), node_name_(node.fully_qualified_name()), period_(period)
+{
+  pub_ = node.create_publisher<curvetrack_msgs::msg::Diagnostics>("diagnostics", dds::QosPreset::reliable(10));
+  if (period_.count() > 0) thread_ = std::thread([this] { run(); });
+}
+
+Diagnostics::~Diagnostics()
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  stop_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::atomic<int64_t>& Diagnostics::counter(const std::string& name)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = counters_[name];
+  if (!slot) slot = std::make_unique<std::atomic<int64_t>>(0);
+  return *slot;
+}
+
+int64_t Diagnostics::value(const std::string& name) { return counter(name).load(); }
+
+void Diagnostics::set_status(Level level, const std::string& message)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  level_ = level;
+  message_ = message;
+}
+
+curvetrack_msgs::msg::Diagnostics Diagnostics::snapshot()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  curvetrack_msgs::msg::Diagnostics msg;
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  msg.header().stamp(dds::to_time_msg(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count()));
+  msg.service(service_);
+  msg.node(node_name_);
+  msg.level(static_cast<uint8_t>(level_));
+  msg.message(message_);
+  msg.heartbeat(++heartbeat_);
+  for (auto& [name, value] : counters_) {
+    curvetrack_msgs::msg::Counter c;
+    c.name(name);
+    c.value(value->load());
+    msg.counters().push_back(c);
+  }
+  return msg;
+}
+
+void Diagnostics::publish_now() { pub_->publish(snapshot()); }
+
+void Diagnostics::run()
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_) {
+    if (stop_cv_.wait_for(lock, period_, [this] { return stop_; })) break;
+    lock.unlock();
+    publish_now();
+    lock.lock();
+  }
+}
+
+}  // namespace curvetrack::service

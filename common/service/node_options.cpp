@@ -1,0 +1,14 @@
+#include "service/node_options.hpp"
+
+namespace curvetrack::service {
+
+dds::NodeOptions node_options(const config::Parameters& args)
+{
+  dds::NodeOptions options;
+  options.name = args.name;
+  options.ns = args.ns;
+  options.profile_file = args.dds_profile;
+  return options;
+}
+
+}  // namespace curvetrack::service

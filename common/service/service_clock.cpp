@@ -1,0 +1,29 @@
+#include "service/service_clock.hpp"
+
+#include "dds/shutdown.hpp"
+#include "dds/time_msg.hpp"
+
+namespace curvetrack::service {
+
+ServiceClock::ServiceClock(dds::Node& node, bool use_sim_time)
+{
+  clock_ = time::make_clock(use_sim_time ? time::ClockType::Sim : time::ClockType::Steady);
+  // SIGINT/SIGTERM wake every sleeper on every clock of the process.
+  dds::Shutdown::on_shutdown([] { time::request_shutdown(); });
+  if (use_sim_time) {
+    sim_ = static_cast<time::SimClock*>(clock_.get());
+    time::SimClock* sim = sim_;
+    clock_sub_ = node.create_subscription<curvetrack_msgs::msg::Clock>(
+        "/clock", dds::QosPreset::reliable(1),
+        [sim](const curvetrack_msgs::msg::Clock& msg, const dds::MessageInfo&) {
+          sim->set_time(dds::from_time_msg(msg.clock()));
+        });
+  }
+}
+
+ServiceClock::~ServiceClock()
+{
+  clock_sub_.reset();  // no /clock callback may run into a destroyed clock
+}
+
+}  // namespace curvetrack::service
