@@ -8,3 +8,11 @@ curvetrack_add_gtest(test_integration_dds
   LABELS integration
   TIMEOUT 120)
 add_dependencies(test_integration_dds curvetrack-dds-probe)
+
+# Two simulated hosts in network namespaces (root only; skipped otherwise).
+curvetrack_add_gtest(test_integration_multi_host
+  SOURCES test_multi_host.cpp
+  DEPS curvetrack_test_process
+  LABELS integration
+  TIMEOUT 120)
+add_dependencies(test_integration_multi_host curvetrack-dds-probe)

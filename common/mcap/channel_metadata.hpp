@@ -1,0 +1,14 @@
+// Keys of the Channel metadata map in curvetrack recordings: the DDS topic and its QoS, as strings,
+// so replay can re-create an equivalent writer and tools can show what was recorded.
+#pragma once
+
+namespace curvetrack::mcap::channel_metadata {
+
+constexpr const char* kDdsTopic = "dds_topic";        // the DDS topic name, e.g. "rt/uav1/mission/path"
+constexpr const char* kDdsType = "dds_type";          // the DDS type name, e.g. "curvetrack_msgs::msg::Path"
+constexpr const char* kReliability = "reliability";   // "reliable" | "best_effort"
+constexpr const char* kDurability = "durability";     // "volatile" | "transient_local" | "transient" | "persistent"
+constexpr const char* kHistory = "history";           // "keep_last" | "keep_all"
+constexpr const char* kDepth = "depth";               // decimal history depth, e.g. "1"
+
+}  // namespace curvetrack::mcap::channel_metadata

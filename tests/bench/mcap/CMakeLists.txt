@@ -1,0 +1,1 @@
+curvetrack_add_benchmark(bench_mcap SOURCES bench_mcap_writer.cpp DEPS curvetrack_mcap)
