@@ -11,7 +11,7 @@ build_dir=${CURVETRACK_BUILD_DIR:-$root/build}
 # @mcap/core, pinned in tests/tools/package.json: the recorder's files must open in it.
 if [ -f "$root/tests/tools/package.json" ] && [ ! -d "$root/tests/tools/node_modules/@mcap/core" ]; then
   echo "[run-tests] npm install (tests/tools)"
-  (cd "$root/tests/tools" && npm install --no-audit --no-fund --loglevel=error >/dev/null)
+  (cd "$root/tests/tools" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
 # Stale shared-memory segments of killed Fast DDS processes would only waste space; clear them.
