@@ -1,0 +1,1 @@
+curvetrack_add_benchmark(bench_aircraft SOURCES bench_aircraft.cpp DEPS curvetrack_aircraft curvetrack_estimation)
