@@ -1,0 +1,1 @@
+curvetrack_add_benchmark(bench_path SOURCES bench_path.cpp DEPS curvetrack_path curvetrack_test_support)
