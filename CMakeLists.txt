@@ -32,7 +32,7 @@ add_compile_options(-Wall -Wextra)
 add_subdirectory(idl)
 curvetrack_add_subdirectories(common)
 curvetrack_add_subdirectories(services)
-install(DIRECTORY deploy/profiles deploy/paths DESTINATION ${CMAKE_INSTALL_DATADIR}/curvetrack OPTIONAL)
+install(DIRECTORY deploy/profiles deploy/paths deploy/policies deploy/training DESTINATION ${CMAKE_INSTALL_DATADIR}/curvetrack OPTIONAL)
 
 if(CURVETRACK_BUILD_TESTS)
   enable_testing()

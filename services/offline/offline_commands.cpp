@@ -1,0 +1,313 @@
+#include "offline_commands.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "control/controller_factory.hpp"
+#include "core/input_error.hpp"
+#include "learning/closed_loop.hpp"
+#include "learning/policy_file.hpp"
+#include "learning/policy_iteration.hpp"
+#include "learning/tracking_evaluation.hpp"
+#include "learning/training_config.hpp"
+#include "path/path_file.hpp"
+
+namespace curvetrack::offline {
+
+namespace {
+
+const char* const kCsvHeader = "t,x,y,psi,s,x_d,y_d,psi_d,kappa_d,x_e,y_e,psi_e,u_v,u_w,cost";
+
+double parse_double(const std::string& key, const std::string& text)
+{
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v)) throw UsageError("--" + key + ": expected a finite number, got '" + text + "'");
+  return v;
+}
+
+std::string join(const Eigen::VectorXd& w, int precision = 6)
+{
+  std::ostringstream s;
+  s << std::setprecision(precision) << "[";
+  for (Eigen::Index i = 0; i < w.size(); ++i) s << (i ? " " : "") << w[i];
+  s << "]";
+  return s.str();
+}
+
+InputBox box_option(const Options& o, const InputBox& fallback)
+{
+  if (!o.has("box")) return fallback;
+  const std::vector<double> b = o.numbers("box", 3);
+  InputBox box{b[0], b[1], b[2]};
+  if (const std::string why = box.validation_error(); !why.empty()) throw UsageError("--box: " + why);
+  return box;
+}
+
+// The controller an episode/evaluate command asked for, plus its cost weights.
+struct ChosenController {
+  std::unique_ptr<control::Controller> controller;
+  control::CostWeights cost;
+  std::string description;
+  double policy_v_d = 0.0;  // > 0 when a policy file gave one
+};
+
+ChosenController choose_controller(const Options& o, const std::string& default_kind)
+{
+  ChosenController c;
+  const std::string kind = o.text("controller", default_kind);
+  const bool has_policy = o.has("policy"), has_weights = o.has("weights");
+  if (kind == "irl") {
+    if (has_policy == has_weights) throw UsageError("--controller irl needs exactly one of --policy FILE or --weights w1,...,wn");
+    control::CriticPolicy policy;
+    if (has_policy) {
+      if (o.has("basis") || o.has("basis-params")) throw UsageError("--basis/--basis-params go with --weights, not --policy");
+      const learning::PolicyFile file = learning::load_policy_file(o.text("policy"));
+      policy = file.policy;
+      c.policy_v_d = file.v_d;
+      c.description = "irl (policy " + o.text("policy") + ", basis " + policy.basis->name() + ")";
+    } else {
+      const std::string basis = o.text("basis", "paper9");
+      std::vector<double> params;
+      if (o.has("basis-params")) params = o.numbers("basis-params");
+      try {
+        policy.basis = control::make_basis(basis, params);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--basis: ") + e.what());
+      }
+      const std::vector<double> w = o.numbers("weights");
+      if (static_cast<int>(w.size()) != policy.basis->size())
+        throw UsageError("--weights: basis " + basis + " needs " + std::to_string(policy.basis->size()) + " weights, got " + std::to_string(w.size()));
+      policy.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+      c.description = "irl (basis " + basis + ", weights " + join(policy.weights) + ")";
+    }
+    policy.box = box_option(o, policy.box);
+    c.cost = policy.cost;
+    c.controller = std::make_unique<control::IrlController>(policy);
+  } else if (kind == "plos" || kind == "nlgl" || kind == "bs") {
+    if (has_policy || has_weights || o.has("basis") || o.has("basis-params")) throw UsageError("--policy/--weights/--basis only go with --controller irl");
+    c.controller = control::make_baseline(kind, box_option(o, InputBox{}));
+    c.description = kind + " (default gains)";
+  } else {
+    throw UsageError("--controller: expected irl, plos, nlgl or bs, got '" + kind + "'");
+  }
+  return c;
+}
+
+path::PathFile load_checked_path(const Options& o, double v_d, const InputBox& box)
+{
+  path::PathFile file = path::load_path_file(o.text("path"));
+  try {
+    path::validate_for_box(file.path, v_d, box);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(o.text("path"), "v_d", file.v_d_line, e.what());
+  }
+  return file;
+}
+
+}  // namespace
+
+Options::Options(const std::vector<std::string>& args, const std::vector<std::string>& known)
+{
+  const std::set<std::string> allowed(known.begin(), known.end());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0 || a.size() < 3) throw UsageError("unexpected argument '" + a + "'");
+    const std::string key = a.substr(2);
+    if (!allowed.count(key)) throw UsageError("unknown option '" + a + "'");
+    if (i + 1 >= args.size()) throw UsageError("option '" + a + "' needs a value");
+    if (values_.count(key)) throw UsageError("option '" + a + "' given twice");
+    values_[key] = args[++i];
+  }
+}
+
+std::string Options::text(const std::string& key) const
+{
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw UsageError("missing required option --" + key);
+  return it->second;
+}
+std::string Options::text(const std::string& key, const std::string& fallback) const { return has(key) ? text(key) : fallback; }
+double Options::number(const std::string& key) const { return parse_double(key, text(key)); }
+double Options::number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
+long Options::integer(const std::string& key, long fallback) const
+{
+  if (!has(key)) return fallback;
+  const double v = number(key);
+  if (v != std::floor(v) || std::abs(v) > 1e15) throw UsageError("--" + key + ": expected an integer, got '" + text(key) + "'");
+  return static_cast<long>(v);
+}
+std::vector<double> Options::numbers(const std::string& key, std::size_t expected_count) const
+{
+  std::vector<double> out;
+  std::stringstream s(text(key));
+  for (std::string item; std::getline(s, item, ',');) out.push_back(parse_double(key, item));
+  if (out.empty()) throw UsageError("--" + key + ": expected comma-separated numbers");
+  if (expected_count && out.size() != expected_count)
+    throw UsageError("--" + key + ": expected " + std::to_string(expected_count) + " comma-separated numbers, got " + std::to_string(out.size()));
+  return out;
+}
+
+std::string usage()
+{
+  return "usage:\n"
+         "  curvetrack-offline episode --path FILE --controller irl|plos|nlgl|bs\n"
+         "        [--weights w1,...,wn [--basis NAME] [--basis-params p1,...] | --policy FILE]\n"
+         "        [--e0 XE,YE,PSIE] [--s0 S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--duration T] --out run.csv\n"
+         "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
+         "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... [--basis NAME]]\n"
+         "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT]\n"
+         "  (--weights without --basis means paper9; --vd defaults to the policy's, else the path file's v_d;\n"
+         "   --box defaults to the policy's, else Table 1: 14,24,0.6)\n";
+}
+
+int run_episode(const Options& o, std::ostream& out)
+{
+  ChosenController c = choose_controller(o, "");
+  learning::EpisodeSettings es;
+  const double file_v_d = path::load_path_file(o.text("path")).v_d;
+  es.v_d = o.number("vd", c.policy_v_d > 0 ? c.policy_v_d : file_v_d);
+  const path::PathFile pf = load_checked_path(o, es.v_d, c.controller->box());
+  if (o.has("e0")) {
+    const std::vector<double> e = o.numbers("e0", 3);
+    es.e0 = {e[0], e[1], e[2]};
+  }
+  es.s0 = o.number("s0", 0.0);
+  if (!pf.path.closed() && (es.s0 < 0.0 || es.s0 > pf.path.length()))
+    throw UsageError("--s0: must lie in [0, " + std::to_string(pf.path.length()) + "] on this open path");
+  es.dt = o.number("dt", 0.02);
+  es.duration = o.number("duration", 60.0);
+  if (!(es.dt > 0.0) || !(es.duration > 0.0) || es.duration / es.dt > 1e8) throw UsageError("--dt and --duration must be > 0 (and not absurdly many steps)");
+  es.cost = c.cost;
+  es.record = true;
+  const std::string out_file = o.text("out");
+  const learning::EpisodeRunner runner(pf.path);
+  const learning::EpisodeResult r = runner.run(*c.controller, es);
+  std::ofstream csv(out_file);
+  if (!csv) throw InputError(out_file, "", 0, "cannot write the CSV file");
+  csv << kCsvHeader << "\n" << std::setprecision(10);
+  for (const learning::EpisodeRow& w : r.rows)
+    csv << w.t << ',' << w.x << ',' << w.y << ',' << w.psi << ',' << w.s << ',' << w.x_d << ',' << w.y_d << ',' << w.psi_d << ',' << w.kappa_d
+        << ',' << w.x_e << ',' << w.y_e << ',' << w.psi_e << ',' << w.u_v << ',' << w.u_w << ',' << w.cost << '\n';
+  if (!csv) throw InputError(out_file, "", 0, "error while writing the CSV file");
+  out << "controller: " << c.description << "\n"
+      << "steps: " << r.rows.size() << "  J: " << r.cost << "  final error: " << join(r.final_error) << "  commands outside box: " << r.outside_box
+      << (r.path_end ? "  (VTP reached the end of the open path)" : "") << "\n"
+      << "wrote " << out_file << "\n";
+  return 0;
+}
+
+int run_evaluate(const Options& o, std::ostream& out)
+{
+  ChosenController c = choose_controller(o, "irl");
+  learning::TrackingSettings ts;
+  const double file_v_d = path::load_path_file(o.text("path")).v_d;
+  ts.v_d = o.number("vd", c.policy_v_d > 0 ? c.policy_v_d : file_v_d);
+  const path::PathFile pf = load_checked_path(o, ts.v_d, c.controller->box());
+  const long starts = o.integer("starts", 200);
+  if (starts < 1 || starts > 1000000) throw UsageError("--starts: expected 1..1000000");
+  ts.starts = static_cast<int>(starts);
+  const long seed = o.integer("seed", 1);
+  if (seed < 0) throw UsageError("--seed: must be >= 0");
+  ts.seed = static_cast<std::uint64_t>(seed);
+  ts.dt = o.number("dt", 0.02);
+  if (!(ts.dt > 0.0) || ts.dt > 1.0) throw UsageError("--dt: expected 0 < dt <= 1");
+  ts.cost = c.cost;
+  const learning::EpisodeRunner runner(pf.path);
+  const learning::TrackingSummary s = learning::evaluate_tracking(runner, *c.controller, learning::random_starts(pf.path, ts), ts);
+  const learning::StartOutcome& worst = s.outcomes[s.worst_index];
+  out << std::setprecision(6) << "controller: " << c.description << "\n"
+      << "path: " << o.text("path") << "  v_d: " << ts.v_d << "  starts: " << ts.starts << "  seed: " << ts.seed << "\n"
+      << "converged: " << s.fraction_converged << " (" << s.converged << "/" << ts.starts << ", |y_e| < " << ts.y_tolerance
+      << " m from some t <= " << ts.converge_within << " s until " << ts.converge_within + ts.hold << " s)\n"
+      << "bounded: " << s.fraction_bounded << " (max(|x_e|, |y_e|) <= " << ts.bounded_radius << " m throughout)\n"
+      << "mean J: " << s.mean_cost << "  worst J: " << worst.cost << " (start " << s.worst_index << ": e0 = " << join(worst.start.e0)
+      << ", s0 = " << worst.start.s0 << ")\n"
+      << "mean time to converge: " << s.mean_converge_time << " s  commands outside box: " << s.outside_box << "\n";
+  return 0;
+}
+
+int run_train(const Options& o, std::ostream& out)
+{
+  learning::TrainingConfig cfg = learning::load_training_config(o.text("config"));
+  const path::PathFile pf = path::load_path_file(cfg.path_file);
+  if (!cfg.v_d_given) cfg.settings.v_d = pf.v_d;
+  try {
+    path::validate_for_box(pf.path, cfg.settings.v_d, cfg.settings.box);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(cfg.path_file, "v_d", pf.v_d_line, e.what());
+  }
+  const std::string output = o.text("out", cfg.output_file);
+  const learning::PolicyIteration pi(pf.path, cfg.basis, cfg.settings);
+  const Eigen::VectorXd W0 = cfg.initial_lqr ? learning::lqr_initial_weights(*cfg.basis, cfg.settings.v_d, cfg.settings.cost) : cfg.initial_weights;
+  out << std::setprecision(6) << "basis: " << cfg.basis->name() << "  rule: " << learning::to_string(cfg.settings.rule) << "  N: " << cfg.settings.batch_size
+      << "  T: " << cfg.settings.interval << " s  seed: " << cfg.settings.seed << "\n"
+      << "k=0 W=" << join(W0) << " (" << (cfg.initial_lqr ? "LQR" : "given") << ")\n";
+  if (cfg.probe_starts > 0) {
+    const learning::TrackingSummary probe = pi.probe(W0, cfg.probe_starts, cfg.settings.seed + 1000003);
+    out << "admissibility probe of W(0): " << probe.fraction_converged << " of " << cfg.probe_starts << " starts converge, " << probe.fraction_bounded << " stay within 300 m, mean J " << probe.mean_cost << "\n";
+  }
+  const learning::TrainingResult result = pi.run(W0, [&](const learning::IterationRecord& r) {
+    out << "k=" << r.k << " W=" << join(r.weights) << " |dW|=" << r.delta << " |dW|/|W|=" << r.relative_delta << " samples=" << r.samples << " cond=" << r.condition
+        << " residual=" << r.residual << " episodes=" << r.episodes << " cut=" << r.cut_episodes;
+    if (!r.accepted) out << " REFUSED: " << r.reason;
+    out << std::endl;
+  });
+  out << (result.converged ? "converged" : (result.failed ? "FAILED (too many refused batches)" : "not converged")) << " after " << result.iterations
+      << " iterations\n";
+  if (!output.empty()) {
+    learning::PolicyFile pfile;
+    pfile.policy = pi.policy(result.weights);
+    pfile.v_d = cfg.settings.v_d;
+    pfile.iteration = result.history.empty() ? 0 : result.history.back().k;
+    pfile.converged = result.converged;
+    pfile.residual = result.residual;
+    learning::save_policy_file(pfile, output, "written by: curvetrack-offline train --config " + o.text("config") +
+                                                  (result.converged ? "" : "\nWARNING: training did not converge"));
+    out << "wrote " << output << "\n";
+  }
+  return 0;
+}
+
+int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+      (args.empty() ? err : out) << usage();
+      return args.empty() ? 2 : 0;
+    }
+    const std::string command = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command == "episode")
+      return run_episode(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "e0", "s0", "vd", "box", "dt", "duration", "out"}), out);
+    if (command == "train") return run_train(Options(rest, {"config", "out"}), out);
+    if (command == "evaluate")
+      return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt"}), out);
+    throw UsageError("unknown command '" + command + "' (expected episode, train or evaluate)");
+  } catch (const UsageError& e) {
+    err << "curvetrack-offline: " << e.what() << "\n" << usage();
+    return 2;
+  } catch (const InputError& e) {
+    err << "curvetrack-offline: " << e.what() << "\n";
+    return InputError::kExitCode;
+  } catch (const std::invalid_argument& e) {
+    err << "curvetrack-offline: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "curvetrack-offline: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace curvetrack::offline

@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_model SOURCES test_kinematic_model.cpp DEPS curvetrack_model)

@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_offline SOURCES test_offline_cli.cpp DEPS curvetrack_offline_commands)

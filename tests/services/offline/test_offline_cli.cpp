@@ -1,0 +1,131 @@
+// curvetrack-offline's commands, run in-process through run_offline (same code as the executable).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "learning/policy_file.hpp"
+#include "offline_commands.hpp"
+
+namespace curvetrack::offline {
+namespace {
+
+const std::string kSource = CURVETRACK_SOURCE_DIR;
+const std::string kTrainingPath = kSource + "/deploy/paths/training.yaml";
+
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+
+CliRun run(std::vector<std::string> args)
+{
+  args.insert(args.begin(), "curvetrack-offline");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::ostringstream out, err;
+  const int code = run_offline(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/method_offline_" + name; }
+
+TEST(OfflineEpisode, WritesTheExactCsvHeaderAndOneRowPerStep)
+{
+  const std::string csv = temp("run.csv");
+  const CliRun r = run({"episode", "--path", kTrainingPath, "--controller", "irl", "--weights", "0.329,0.002,0.574,0.102,0.074,0.120,0.100,0.103,3.204",
+                     "--e0", "10,-20,0.5", "--s0", "100", "--vd", "19", "--box", "14,24,0.6", "--dt", "0.02", "--duration", "2", "--out", csv});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,x,y,psi,s,x_d,y_d,psi_d,kappa_d,x_e,y_e,psi_e,u_v,u_w,cost");
+  int rows = 0;
+  std::string line, first;
+  while (std::getline(in, line)) {
+    if (rows == 0) first = line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 100);
+  // First row: t = 0, s = s0, the initial error as given.
+  std::stringstream fields(first);
+  std::vector<double> v;
+  for (std::string f; std::getline(fields, f, ',');) v.push_back(std::stod(f));
+  ASSERT_EQ(v.size(), 15u);
+  EXPECT_DOUBLE_EQ(v[0], 0.0);
+  EXPECT_DOUBLE_EQ(v[4], 100.0);
+  EXPECT_NEAR(v[9], 10.0, 1e-6);
+  EXPECT_NEAR(v[10], -20.0, 1e-6);
+  EXPECT_NEAR(v[11], 0.5, 1e-6);
+}
+
+TEST(OfflineEpisode, FliesEveryBaselineAndAPolicyFile)
+{
+  for (const std::string c : {"plos", "nlgl", "bs"}) {
+    const CliRun r = run({"episode", "--path", kTrainingPath, "--controller", c, "--e0", "0,30,1", "--s0", "500", "--duration", "1", "--out", temp(c + ".csv")});
+    EXPECT_EQ(r.code, 0) << c << ": " << r.err;
+  }
+  const CliRun r = run({"episode", "--path", kTrainingPath, "--controller", "irl", "--policy", kSource + "/deploy/policies/default.yaml", "--duration", "1",
+                     "--out", temp("p.csv")});
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(OfflineCli, BadArgumentsAndFilesExitWithCode2AndAClearMessage)
+{
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::string csv = temp("bad.csv");
+  const std::vector<Case> cases = {
+      {{}, "usage"},
+      {{"fly"}, "unknown command"},
+      {{"episode", "--path", kTrainingPath, "--controller", "irl", "--out", csv}, "exactly one of --policy"},
+      {{"episode", "--path", kTrainingPath, "--controller", "pid", "--out", csv}, "--controller"},
+      {{"episode", "--path", kTrainingPath, "--controller", "irl", "--weights", "1,2,3", "--out", csv}, "needs 9 weights"},
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--e0", "1,2", "--out", csv}, "--e0"},
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--dt", "fast", "--out", csv}, "--dt"},
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--out", csv, "--out", csv}, "twice"},
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--colour", "red", "--out", csv}, "unknown option"},
+      {{"episode", "--path", "/nonexistent.yaml", "--controller", "bs", "--out", csv}, "/nonexistent.yaml"},
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--vd", "30", "--out", csv}, "v_d"},
+      {{"evaluate", "--path", kTrainingPath, "--policy", "/nonexistent/policy.yaml"}, "cannot open"},
+      {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "0"}, "--starts"},
+      {{"train", "--config", "/nonexistent/train.yaml"}, "cannot open"},
+      {{"train"}, "--config"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.code, 2) << (c.args.empty() ? "" : c.args[0]) << " " << c.message;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << "message: " << r.err;
+  }
+}
+
+TEST(OfflineEvaluate, ReportsFractionMeanAndWorstCost)
+{
+  const CliRun r = run({"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "5", "--seed", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("converged: 1 (5/5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mean J:"), std::string::npos);
+  EXPECT_NE(r.out.find("worst J:"), std::string::npos);
+}
+
+TEST(OfflineTrain, WritesAPolicyTheLoaderAccepts)
+{
+  const std::string cfg = temp("train.yaml"), policy = temp("policy.yaml");
+  {
+    std::ofstream out(cfg);
+    out << "path: " << kTrainingPath << "\nbasis: trig9\nbasis_params: [50.0]\nbatch_size: 100\nmax_iterations: 2\nprobe_starts: 3\n";
+  }
+  const CliRun r = run({"train", "--config", cfg, "--out", policy});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("k=1 W=["), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cond="), std::string::npos);
+  EXPECT_NE(r.out.find("admissibility probe"), std::string::npos);
+  const learning::PolicyFile p = learning::load_policy_file(policy);
+  EXPECT_EQ(p.policy.basis->name(), "trig9");
+  EXPECT_EQ(p.policy.weights.size(), 9);
+}
+
+}  // namespace
+}  // namespace curvetrack::offline
