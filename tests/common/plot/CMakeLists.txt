@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_plot SOURCES test_svg_plot.cpp DEPS curvetrack_plot)
