@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -92,6 +93,10 @@ ChildProcess::~ChildProcess()
     int status = 0;
     waitpid(pid_, &status, 0);
   }
+  // The captured output lived only for this test's failure messages.
+  std::remove(stdout_path_.c_str());
+  std::remove(stderr_path_.c_str());
+  ::rmdir(stdout_path_.substr(0, stdout_path_.rfind('/')).c_str());
 }
 
 bool ChildProcess::running()
