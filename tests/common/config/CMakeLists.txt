@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_config SOURCES test_schema.cpp test_params_file.cpp test_command_line.cpp test_typed_params.cpp DEPS curvetrack_config)

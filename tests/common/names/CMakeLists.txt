@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_names SOURCES test_names.cpp DEPS curvetrack_names)
