@@ -5,37 +5,41 @@
 #include <mutex>
 
 #include "curvetrack_msgs/AirspeedPubSubTypes.h"
-#include "curvetrack_msgs/AirspeedTypeObject.h"
 #include "curvetrack_msgs/ClockPubSubTypes.h"
-#include "curvetrack_msgs/ClockTypeObject.h"
 #include "curvetrack_msgs/ControlCommandPubSubTypes.h"
-#include "curvetrack_msgs/ControlCommandTypeObject.h"
 #include "curvetrack_msgs/DiagnosticsPubSubTypes.h"
-#include "curvetrack_msgs/DiagnosticsTypeObject.h"
 #include "curvetrack_msgs/EpisodeStartPubSubTypes.h"
-#include "curvetrack_msgs/EpisodeStartTypeObject.h"
 #include "curvetrack_msgs/GnssPubSubTypes.h"
-#include "curvetrack_msgs/GnssTypeObject.h"
 #include "curvetrack_msgs/ImuPubSubTypes.h"
-#include "curvetrack_msgs/ImuTypeObject.h"
 #include "curvetrack_msgs/IrlSamplePubSubTypes.h"
-#include "curvetrack_msgs/IrlSampleTypeObject.h"
 #include "curvetrack_msgs/LearnerStatusPubSubTypes.h"
-#include "curvetrack_msgs/LearnerStatusTypeObject.h"
 #include "curvetrack_msgs/MissionRequestPubSubTypes.h"
-#include "curvetrack_msgs/MissionRequestTypeObject.h"
 #include "curvetrack_msgs/PathPubSubTypes.h"
-#include "curvetrack_msgs/PathTypeObject.h"
 #include "curvetrack_msgs/PolicyPubSubTypes.h"
-#include "curvetrack_msgs/PolicyTypeObject.h"
 #include "curvetrack_msgs/SimCommandPubSubTypes.h"
-#include "curvetrack_msgs/SimCommandTypeObject.h"
 #include "curvetrack_msgs/SimTruthPubSubTypes.h"
-#include "curvetrack_msgs/SimTruthTypeObject.h"
 #include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
-#include "curvetrack_msgs/TrackingStatusTypeObject.h"
 #include "curvetrack_msgs/VehicleStatePubSubTypes.h"
-#include "curvetrack_msgs/VehicleStateTypeObject.h"
+
+// The TypeObject registration functions fastddsgen generates (global namespace). Declared here
+// instead of including the *TypeObject.h headers, which put `using namespace
+// eprosima::fastrtps::types` at global scope and break unrelated code (e.g. Eigen brace-init).
+void registerAirspeedTypes();
+void registerClockTypes();
+void registerControlCommandTypes();
+void registerDiagnosticsTypes();
+void registerEpisodeStartTypes();
+void registerGnssTypes();
+void registerImuTypes();
+void registerIrlSampleTypes();
+void registerLearnerStatusTypes();
+void registerMissionRequestTypes();
+void registerPathTypes();
+void registerPolicyTypes();
+void registerSimCommandTypes();
+void registerSimTruthTypes();
+void registerTrackingStatusTypes();
+void registerVehicleStateTypes();
 
 namespace curvetrack::dds {
 

@@ -1,0 +1,182 @@
+#include "estimator/estimator_node.hpp"
+
+#include <iostream>
+
+#include "dds/shutdown.hpp"
+#include "dds/time_msg.hpp"
+#include "time/rate.hpp"
+
+namespace curvetrack::estimator {
+
+namespace msg = curvetrack_msgs::msg;
+
+namespace {
+double seconds(const builtin_interfaces::msg::Time& t) { return static_cast<double>(dds::from_time_msg(t)) * 1e-9; }
+}  // namespace
+
+estimation::GnssMeasurement from_msg(const msg::Gnss& m)
+{
+  estimation::GnssMeasurement g;
+  g.stamp = seconds(m.header().stamp());
+  g.fix = m.fix();
+  g.x = m.x();
+  g.y = m.y();
+  g.vx = m.vx();
+  g.vy = m.vy();
+  g.position_std = m.position_std();
+  g.velocity_std = m.velocity_std();
+  return g;
+}
+
+estimation::ImuMeasurement from_msg(const msg::Imu& m)
+{
+  estimation::ImuMeasurement i;
+  i.stamp = seconds(m.header().stamp());
+  i.heading = m.heading();
+  i.yaw_rate = m.yaw_rate();
+  i.heading_std = m.heading_std();
+  i.yaw_rate_std = m.yaw_rate_std();
+  i.roll = m.roll();
+  i.pitch = m.pitch();
+  return i;
+}
+
+estimation::AirspeedMeasurement from_msg(const msg::Airspeed& m)
+{
+  estimation::AirspeedMeasurement a;
+  a.stamp = seconds(m.header().stamp());
+  a.airspeed = m.airspeed();
+  a.airspeed_std = m.airspeed_std();
+  return a;
+}
+
+msg::VehicleState state_msg(const StateData& s, std::int64_t stamp_ns)
+{
+  msg::VehicleState m;
+  m.header().stamp(dds::to_time_msg(stamp_ns));
+  m.header().frame_id("enu");
+  m.x(s.x);
+  m.y(s.y);
+  m.psi(s.psi);
+  m.v(s.v);
+  m.psi_rate(s.psi_rate);
+  m.wind_x(s.wind_x);
+  m.wind_y(s.wind_y);
+  m.course(s.course);
+  m.ground_speed(s.ground_speed);
+  for (std::size_t i = 0; i < s.covariance.size(); ++i) m.covariance()[i] = s.covariance[i];
+  m.status(static_cast<uint8_t>(s.status));
+  return m;
+}
+
+EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
+    : node_(node), params_(std::move(params)), estimator_(params_.ekf), clock_(node, params_.use_sim_time)
+{
+  diagnostics_ = std::make_unique<service::Diagnostics>(node_, "estimator");
+  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::reliable(10));
+  gnss_sub_ = node_.create_subscription<msg::Gnss>("sensors/gnss", dds::QosPreset::sensor(),
+                                                   [this](const msg::Gnss& m, const dds::MessageInfo&) {
+                                                     std::lock_guard<std::mutex> lock(mutex_);
+                                                     estimator_.on_gnss(from_msg(m));
+                                                   });
+  imu_sub_ = node_.create_subscription<msg::Imu>("sensors/imu", dds::QosPreset::sensor(),
+                                                 [this](const msg::Imu& m, const dds::MessageInfo&) {
+                                                   std::lock_guard<std::mutex> lock(mutex_);
+                                                   estimator_.on_imu(from_msg(m));
+                                                 });
+  airspeed_sub_ = node_.create_subscription<msg::Airspeed>("sensors/airspeed", dds::QosPreset::sensor(),
+                                                           [this](const msg::Airspeed& m, const dds::MessageInfo&) {
+                                                             std::lock_guard<std::mutex> lock(mutex_);
+                                                             estimator_.on_airspeed(from_msg(m));
+                                                           });
+  if (params_.reset_on_episode) {
+    episode_sub_ = node_.create_subscription<msg::EpisodeStart>(
+        "sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          estimator_.on_episode_start(seconds(m.header().stamp()));
+        });
+  }
+  if (params_.publish_mode == PublishMode::kClock) {
+    // Runs in the /clock callback: the sim published this step's sensors before /clock.
+    on_clock_ = clock_.sim_clock()->on_advance(
+        [this](const time::TimePoint& now, const time::TimePoint&) { publish_at(now.nanoseconds()); });
+  }
+}
+
+EstimatorNode::~EstimatorNode()
+{
+  on_clock_.reset();
+  gnss_sub_.reset();
+  imu_sub_.reset();
+  airspeed_sub_.reset();
+  episode_sub_.reset();
+}
+
+void EstimatorNode::publish_at(std::int64_t t_ns)
+{
+  StateData s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    s = estimator_.state_at(static_cast<double>(t_ns) * 1e-9);
+  }
+  state_pub_->publish(state_msg(s, t_ns));
+}
+
+void EstimatorNode::update_diagnostics()
+{
+  EstimatorCounters c;
+  estimation::EstimateStatus status;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c = estimator_.counters();
+    status = estimator_.ekf().initialized() ? estimator_.ekf().status_at(estimator_.ekf().time())
+                                            : estimation::EstimateStatus::kInitializing;
+  }
+  auto set = [&](const char* name, std::uint64_t v) { diagnostics_->counter(name).store(static_cast<std::int64_t>(v)); };
+  set("gnss_accepted", c.gnss_accepted);
+  set("imu_accepted", c.imu_accepted);
+  set("airspeed_accepted", c.airspeed_accepted);
+  set("late_fused", c.late_fused);
+  set("too_old_rejected", c.too_old_rejected);
+  set("outliers_rejected", c.outliers_rejected);
+  set("invalid_rejected", c.invalid_rejected);
+  set("gnss_no_fix", c.gnss_no_fix);
+  set("before_episode", c.before_episode);
+  set("states", c.states);
+  set("degraded_states", c.degraded_states);
+  switch (status) {
+    case estimation::EstimateStatus::kOk: diagnostics_->set_status(service::Level::kOk, "ok"); break;
+    case estimation::EstimateStatus::kDegraded: diagnostics_->set_status(service::Level::kWarn, "degraded: no GNSS"); break;
+    case estimation::EstimateStatus::kInitializing: diagnostics_->set_status(service::Level::kWarn, "initializing"); break;
+    case estimation::EstimateStatus::kFailed: diagnostics_->set_status(service::Level::kError, "failed"); break;
+  }
+}
+
+int EstimatorNode::run()
+{
+  std::cout << "curvetrack-estimator: running, state "
+            << (params_.publish_mode == PublishMode::kClock ? "once per /clock step"
+                                                            : "at " + std::to_string(params_.publish_rate) + " Hz")
+            << std::endl;
+  if (params_.publish_mode == PublishMode::kClock) {
+    while (!dds::Shutdown::wait_for(std::chrono::milliseconds(250))) update_diagnostics();
+  } else {
+    time::Rate rate(clock_.clock(), params_.publish_rate);
+    auto last = std::chrono::steady_clock::now();
+    while (!dds::Shutdown::requested() && rate.sleep()) {
+      publish_at(clock_.now().nanoseconds());
+      if (std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
+        update_diagnostics();
+        last = std::chrono::steady_clock::now();
+      }
+    }
+  }
+  update_diagnostics();
+  const EstimatorCounters c = estimator_.counters();
+  std::cout << "curvetrack-estimator: states " << c.states << ", gnss " << c.gnss_accepted << ", imu "
+            << c.imu_accepted << ", airspeed " << c.airspeed_accepted << ", late " << c.late_fused
+            << ", outliers " << c.outliers_rejected << ", too old " << c.too_old_rejected << std::endl;
+  return 0;
+}
+
+}  // namespace curvetrack::estimator

@@ -1,0 +1,484 @@
+#include "sim/sim_node.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "dds/shutdown.hpp"
+#include "dds/time_msg.hpp"
+
+namespace curvetrack::sim {
+
+namespace msg = curvetrack_msgs::msg;
+using Clock = std::chrono::steady_clock;
+
+std::int64_t seconds_to_stamp_ns(double seconds) { return std::llround(seconds * 1e9); }
+
+namespace {
+template <class M>
+void stamp(M& m, std::int64_t ns, const char* frame)
+{
+  m.header().stamp(dds::to_time_msg(ns));
+  m.header().frame_id(frame);
+}
+}  // namespace
+
+SimCommandData from_msg(const msg::SimCommand& m)
+{
+  SimCommandData c;
+  c.kind = m.kind();
+  c.vehicle = m.vehicle();
+  c.episode = m.episode();
+  c.x = m.x();
+  c.y = m.y();
+  c.psi = m.psi();
+  c.airspeed = m.airspeed();
+  c.path_id = m.path_id();
+  c.s0 = m.s0();
+  c.x_e = m.x_e();
+  c.y_e = m.y_e();
+  c.psi_e = m.psi_e();
+  c.wind_x = m.wind_x();
+  c.wind_y = m.wind_y();
+  c.gusts = m.gusts();
+  c.seed = m.seed();
+  return c;
+}
+
+msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step, std::uint32_t episode)
+{
+  msg::SimTruth m;
+  stamp(m, stamp_ns, "enu");
+  m.step(step);
+  m.episode(episode);
+  m.x(t.x);
+  m.y(t.y);
+  m.z(t.z);
+  m.psi(t.psi);
+  m.roll(t.roll);
+  m.pitch(t.pitch);
+  m.airspeed(t.airspeed);
+  m.vx(t.vx);
+  m.vy(t.vy);
+  m.yaw_rate(t.yaw_rate);
+  m.wind_x(t.wind_x);
+  m.wind_y(t.wind_y);
+  m.wind_z(t.wind_z);
+  m.u_v(t.u_v);
+  m.u_w(t.u_w);
+  m.clipped_commands(t.clipped_commands);
+  return m;
+}
+
+msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns)
+{
+  msg::VehicleState m;
+  stamp(m, stamp_ns, "enu");
+  m.x(t.x);
+  m.y(t.y);
+  m.psi(t.psi);
+  m.v(t.airspeed);
+  m.psi_rate(t.yaw_rate);
+  m.wind_x(t.wind_x);
+  m.wind_y(t.wind_y);
+  m.course(std::atan2(t.vy, t.vx));
+  m.ground_speed(std::hypot(t.vx, t.vy));
+  m.covariance().fill(0.0);
+  m.status(0);
+  return m;
+}
+
+msg::EpisodeStart episode_msg(const EpisodeStartData& e)
+{
+  msg::EpisodeStart m;
+  stamp(m, e.stamp_ns, "enu");
+  m.vehicle(e.vehicle);
+  m.episode(e.episode);
+  m.kind(e.kind);
+  m.path_id(e.path_id);
+  m.s0(e.s0);
+  m.x(e.x);
+  m.y(e.y);
+  m.psi(e.psi);
+  m.x_e(e.x_e);
+  m.y_e(e.y_e);
+  m.psi_e(e.psi_e);
+  return m;
+}
+
+msg::Gnss gnss_msg(const aircraft::GnssSample& s)
+{
+  msg::Gnss m;
+  stamp(m, seconds_to_stamp_ns(s.stamp), "enu");
+  m.fix(s.fix);
+  m.x(s.x);
+  m.y(s.y);
+  m.z(s.z);
+  m.vx(s.vx);
+  m.vy(s.vy);
+  m.vz(s.vz);
+  m.position_std(s.position_std);
+  m.velocity_std(s.velocity_std);
+  return m;
+}
+
+msg::Imu imu_msg(const aircraft::ImuSample& s)
+{
+  msg::Imu m;
+  stamp(m, seconds_to_stamp_ns(s.stamp), "body");
+  m.heading(s.heading);
+  m.roll(s.roll);
+  m.pitch(s.pitch);
+  m.yaw_rate(s.yaw_rate);
+  m.heading_std(s.heading_std);
+  m.yaw_rate_std(s.yaw_rate_std);
+  return m;
+}
+
+msg::Airspeed airspeed_msg(const aircraft::AirspeedSample& s)
+{
+  msg::Airspeed m;
+  stamp(m, seconds_to_stamp_ns(s.stamp), "body");
+  m.airspeed(s.airspeed);
+  m.airspeed_std(s.airspeed_std);
+  return m;
+}
+
+struct SimNode::VehicleIo {
+  std::unique_ptr<dds::Publisher<msg::Gnss>> gnss;
+  std::unique_ptr<dds::Publisher<msg::Imu>> imu;
+  std::unique_ptr<dds::Publisher<msg::Airspeed>> airspeed;
+  std::unique_ptr<dds::Publisher<msg::SimTruth>> truth;
+  std::unique_ptr<dds::Publisher<msg::VehicleState>> state;
+  std::unique_ptr<dds::Publisher<msg::EpisodeStart>> episode_pub;
+  std::unique_ptr<dds::Subscription<msg::ControlCommand>> command_sub;
+  std::unique_ptr<dds::Subscription<msg::SimCommand>> sim_command_sub;
+  std::unique_ptr<dds::Subscription<msg::Path>> path_sub;
+  std::string ns;  // "" for the root namespace; topic names for logs (set before any callback)
+  // Command slot (command_mutex_).
+  std::uint32_t episode = 0;
+  bool awaited = false;  // lockstep: this step waits for a command from this vehicle
+  bool ready = false;
+  bool have_latest = false;
+  double u_v = 0.0, u_w = 0.0;
+  std::atomic<std::uint64_t> ignored{0};
+  std::atomic<std::uint64_t> timeouts{0};
+};
+
+namespace {
+SimParams with_vehicles(SimParams p, const dds::Node& node)
+{
+  if (p.vehicles.empty()) p.vehicles.push_back(node.ns());
+  return p;
+}
+}  // namespace
+
+SimNode::SimNode(dds::Node& node, SimParams params)
+    : node_(node), params_(with_vehicles(std::move(params), node)), sim_(params_)
+{
+  clock_pub_ = node_.create_publisher<msg::Clock>("/clock", dds::QosPreset::reliable(1));
+  for (std::size_t i = 0; i < sim_.vehicle_count(); ++i) {
+    auto io = std::make_unique<VehicleIo>();
+    const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
+    io->ns = ns;
+    if (params_.publish_sensors) {
+      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::sensor());
+      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::sensor());
+      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::sensor());
+    }
+    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::sensor());
+    if (params_.publish_state)
+      io->state = node_.create_publisher<msg::VehicleState>(ns + "/state", dds::QosPreset::reliable(10));
+    io->episode_pub = node_.create_publisher<msg::EpisodeStart>(ns + "/sim/episode", dds::QosPreset::latched());
+    io_.push_back(std::move(io));
+  }
+  diagnostics_ = std::make_unique<service::Diagnostics>(node_, "sim");
+  // Subscriptions last: their callbacks may run at once and use everything above.
+  for (std::size_t i = 0; i < sim_.vehicle_count(); ++i) {
+    VehicleIo& io = *io_[i];
+    const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
+    io.command_sub = node_.create_subscription<msg::ControlCommand>(
+        ns + "/control/command", dds::QosPreset::reliable(10),
+        [this, i](const msg::ControlCommand& m, const dds::MessageInfo&) { on_command(i, m); });
+    io.sim_command_sub = node_.create_subscription<msg::SimCommand>(
+        ns + "/sim/command", dds::QosPreset::reliable(10),
+        [this, i](const msg::SimCommand& m, const dds::MessageInfo&) { on_sim_command(i, m); });
+    io.path_sub = node_.create_subscription<msg::Path>(
+        ns + "/mission/path", dds::QosPreset::latched(),
+        [this, i](const msg::Path& m, const dds::MessageInfo&) { on_path(i, m); });
+  }
+}
+
+SimNode::~SimNode()
+{
+  for (auto& io : io_) {  // no callback may run into a half-destroyed node
+    io->command_sub.reset();
+    io->sim_command_sub.reset();
+    io->path_sub.reset();
+  }
+}
+
+void SimNode::log_once(const std::string& kind, const std::string& what)
+{
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  if (logged_.insert(kind).second) std::cerr << "curvetrack-sim: " << what << " (logged once per kind)" << std::endl;
+}
+
+void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
+{
+  const std::int64_t stamp_ns = dds::from_time_msg(m.state_stamp());
+  if (!std::isfinite(m.u_v()) || !std::isfinite(m.u_w()))  // still this step's answer: the box holds the last valid one
+    log_once("command:non-finite", "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
+                                       " (the last valid command is flown, counted as non_finite_commands)");
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  VehicleIo& io = *io_[i];
+  if (params_.mode == SimMode::kLockstep) {
+    if (io.awaited && !io.ready && stamp_ns == awaited_stamp_ns_ && m.episode() == io.episode) {
+      io.ready = true;
+      io.u_v = m.u_v();
+      io.u_w = m.u_w();
+      command_cv_.notify_all();
+      return;
+    }
+  } else if (m.episode() == io.episode) {
+    io.have_latest = true;
+    io.u_v = m.u_v();
+    io.u_w = m.u_w();
+    return;
+  }
+  ++io.ignored;
+}
+
+void SimNode::on_sim_command(std::size_t i, const msg::SimCommand& m)
+{
+  std::string why;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    why = sim_.submit(from_msg(m), i);
+  }
+  if (!why.empty()) {
+    diagnostics_->increment("rejected_sim_commands");
+    log_once("sim_command:" + why, "rejected a " + io_[i]->ns + "/sim/command" + " sample (kind " +
+                                       std::to_string(m.kind()) + ", vehicle '" + m.vehicle() + "'): " + why);
+  }
+}
+
+void SimNode::on_path(std::size_t i, const msg::Path& m)
+{
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& p : m.control_points()) points.emplace_back(p.x(), p.y());
+  try {
+    path::Path path(std::move(points), m.closed());
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    sim_.set_path(i, m.path_id(), std::isfinite(m.v_d()) ? m.v_d() : 0.0, std::move(path));
+  } catch (const std::exception& e) {
+    ++rejected_paths_;
+    diagnostics_->increment("rejected_paths");
+    log_once("path", "rejected a " + io_[i]->ns + "/mission/path" + " sample (control_points): " + e.what());
+  }
+}
+
+void SimNode::wait_for_peers()
+{
+  if (params_.mode != SimMode::kLockstep || params_.startup_timeout <= 0) return;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(params_.startup_timeout));
+  // Volatile readers miss what is written before they match: wait until the loop's peers exist
+  // (in slices, so a SIGINT/SIGTERM during the wait is honoured at once).
+  auto matched = [&](auto&& has_match) {
+    while (!dds::Shutdown::requested()) {
+      if (has_match(std::chrono::milliseconds(100))) return true;
+      if (Clock::now() >= deadline) return false;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    VehicleIo& io = *io_[i];
+    bool ok = matched([&](auto t) { return io.command_sub->wait_for_publishers(1, t); });
+    if (io.state) ok = matched([&](auto t) { return io.state->wait_for_subscribers(1, t); }) && ok;
+    if (params_.wait_for_truth_reader) ok = matched([&](auto t) { return io.truth->wait_for_subscribers(1, t); }) && ok;
+    if (!io.state && io.gnss) {
+      ok = matched([&](auto t) { return io.gnss->wait_for_subscribers(1, t); }) && ok;
+      ok = matched([&](auto t) { return io.imu->wait_for_subscribers(1, t); }) && ok;
+      ok = matched([&](auto t) { return io.airspeed->wait_for_subscribers(1, t); }) && ok;
+      ok = matched([&](auto t) { return clock_pub_->wait_for_subscribers(1, t); }) && ok;
+    }
+    if (!ok) {
+      std::cerr << "curvetrack-sim: " << sim_.vehicle_name(i)
+                << ": peers not all matched within startup_timeout; starting anyway" << std::endl;
+    }
+    if (dds::Shutdown::requested()) return;
+  }
+}
+
+void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
+{
+  for (const VehicleOutputs& o : out) {
+    VehicleIo& io = *io_[o.vehicle];
+    if (o.episode_start) io.episode_pub->publish(episode_msg(*o.episode_start));
+    if (!o.running) continue;
+    if (io.gnss) {
+      for (const auto& s : o.gnss) io.gnss->publish(gnss_msg(s));
+      for (const auto& s : o.imu) io.imu->publish(imu_msg(s));
+      for (const auto& s : o.airspeed) io.airspeed->publish(airspeed_msg(s));
+    }
+    io.truth->publish(truth_msg(o.truth, t_ns, o.step, o.episode));
+    if (io.state) io.state->publish(perfect_state_msg(o.truth, t_ns));
+  }
+  msg::Clock c;
+  c.clock(dds::to_time_msg(t_ns));
+  clock_pub_->publish(c);
+}
+
+void SimNode::update_diagnostics()
+{
+  std::lock_guard<std::mutex> sim_lock(sim_mutex_);  // after command_mutex_ (the callers hold it)
+  std::uint64_t steps = sim_.step_index(), clipped = 0, non_finite = 0, timeouts = 0, ignored = 0, resets = 0;
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    const VehicleCounters& c = sim_.counters(i);
+    clipped += c.clipped_commands;
+    non_finite += c.non_finite_commands;
+    resets += c.resets;
+    timeouts += io_[i]->timeouts;
+    ignored += io_[i]->ignored;
+  }
+  diagnostics_->counter("steps").store(static_cast<std::int64_t>(steps));
+  diagnostics_->counter("clipped_commands").store(static_cast<std::int64_t>(clipped));
+  diagnostics_->counter("non_finite_commands").store(static_cast<std::int64_t>(non_finite));
+  diagnostics_->counter("lockstep_timeouts").store(static_cast<std::int64_t>(timeouts));
+  diagnostics_->counter("ignored_commands").store(static_cast<std::int64_t>(ignored));
+  diagnostics_->counter("resets").store(static_cast<std::int64_t>(resets));
+  if (clipped > 0 || non_finite > 0)
+    diagnostics_->set_status(service::Level::kWarn, "commands outside the actuator box were clipped");
+  else if (timeouts > 0)
+    diagnostics_->set_status(service::Level::kWarn, "lockstep timeouts");
+}
+
+int SimNode::run()
+{
+  if (params_.mode == SimMode::kLockstep && params_.startup_timeout > 0)
+    std::cout << "curvetrack-sim: waiting up to " << params_.startup_timeout << " s for the controller"
+              << (params_.publish_state ? "" : " and estimator") << std::endl;
+  wait_for_peers();
+  std::cout << "curvetrack-sim: running " << sim_.vehicle_count() << " " << to_string(params_.model)
+            << " vehicle(s) in " << to_string(params_.mode) << " mode, dt " << params_.dt << " s" << std::endl;
+  const std::int64_t dt_ns = params_.dt_ns();
+  const std::int64_t end_ns = params_.duration > 0 ? std::llround(params_.duration * 1e9) : -1;
+  const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.lockstep_timeout));
+  const auto wall_period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(params_.dt / params_.realtime_factor));
+  const auto start = Clock::now();
+  auto last_diag = start;
+  while (!dds::Shutdown::requested()) {
+    if (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) break;
+    if (end_ns >= 0 && sim_.time_ns() >= end_ns) break;
+    std::vector<VehicleOutputs> out;
+    std::int64_t t_ns;
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      out = sim_.begin_step();
+      t_ns = sim_.time_ns();
+    }
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      awaited_stamp_ns_ = t_ns;
+      for (std::size_t i = 0; i < io_.size(); ++i) {
+        io_[i]->episode = out[i].episode;
+        io_[i]->awaited = out[i].running;
+        io_[i]->ready = false;
+        if (out[i].episode_start) io_[i]->have_latest = false;  // a command for the old episode is void
+      }
+    }
+    publish(out, t_ns);
+    std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
+    if (params_.mode == SimMode::kLockstep) {
+      const auto deadline = Clock::now() + timeout;
+      std::unique_lock<std::mutex> lock(command_mutex_);
+      for (std::size_t i = 0; i < io_.size(); ++i) {
+        VehicleIo& io = *io_[i];
+        if (!io.awaited) continue;
+        // In slices, so a SIGINT/SIGTERM is noticed soon without a callback into this object.
+        while (!io.ready && !dds::Shutdown::requested() && Clock::now() < deadline)
+          command_cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
+        if (io.ready) commands[i] = std::make_pair(io.u_v, io.u_w);
+        else if (!dds::Shutdown::requested()) ++io.timeouts;
+        io.awaited = false;
+      }
+    } else {
+      const auto wake = start + wall_period * static_cast<long long>(sim_.step_index() + 1);
+      const auto now = Clock::now();
+      if (wake > now) dds::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      for (std::size_t i = 0; i < io_.size(); ++i)
+        if (io_[i]->have_latest) commands[i] = std::make_pair(io_[i]->u_v, io_[i]->u_w);
+    }
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      for (std::size_t i = 0; i < io_.size(); ++i)
+        if (commands[i]) sim_.set_command(i, commands[i]->first, commands[i]->second);
+      sim_.end_step();
+    }
+    (void)dt_ns;
+    const auto now = Clock::now();
+    if (now - last_diag > std::chrono::milliseconds(200)) {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      update_diagnostics();
+      last_diag = now;
+    }
+  }
+  wall_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    update_diagnostics();
+  }
+  diagnostics_->publish_now();
+  const std::string text = summary();
+  std::cout << text << std::flush;
+  if (!params_.summary_file.empty()) {
+    std::ofstream f(params_.summary_file);
+    f << text;
+    if (!f) {
+      std::cerr << "curvetrack-sim: cannot write summary_file '" << params_.summary_file << "'" << std::endl;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+std::string SimNode::summary() const
+{
+  std::ostringstream s;
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  const double sim_time = static_cast<double>(sim_.time_ns()) * 1e-9;
+  s << "# curvetrack-sim run summary\n";
+  s << "mode: " << to_string(params_.mode) << "\n";
+  s << "model: " << to_string(params_.model) << "\n";
+  s << "seed: " << params_.seed << "\n";
+  s << "steps: " << sim_.step_index() << "\n";
+  s << "sim_time: " << sim_time << "\n";
+  s << "wall_time: " << wall_seconds_ << "\n";
+  s << "steps_per_second: " << (wall_seconds_ > 0 ? static_cast<double>(sim_.step_index()) / wall_seconds_ : 0.0) << "\n";
+  s << "rejected_paths: " << rejected_paths_.load() << "\n";
+  s << "vehicles:\n";
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    const VehicleCounters& c = sim_.counters(i);
+    s << "  \"" << sim_.vehicle_name(i) << "\":\n";
+    s << "    steps: " << c.steps << "\n";
+    s << "    resets: " << c.resets << "\n";
+    s << "    episode: " << sim_.episode(i) << "\n";
+    s << "    clipped_commands: " << c.clipped_commands << "\n";
+    s << "    non_finite_commands: " << c.non_finite_commands << "\n";
+    s << "    lockstep_timeouts: " << io_[i]->timeouts << "\n";
+    s << "    ignored_commands: " << io_[i]->ignored << "\n";
+    s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
+  }
+  s << "rejections:" << (sim_.rejections().empty() ? " {}\n" : "\n");
+  for (const auto& [why, n] : sim_.rejections()) s << "  \"" << why << "\": " << n << "\n";
+  return s.str();
+}
+
+}  // namespace curvetrack::sim

@@ -1,0 +1,83 @@
+// The sim's DDS wiring: per vehicle sensors/*, sim/truth, state (publish_state), sim/episode out,
+// control/command, sim/command, mission/path in; /clock and diagnostics; the realtime and
+// lockstep loops of docs/design/services.md; the run summary at exit.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+// Before the Fast DDS headers: included after them, Eigen 3.4 fails on the Vector2d brace
+// initialisation in path/bspline.hpp.
+#include "sim/sim.hpp"
+
+#include "curvetrack_msgs/Airspeed.h"
+#include "curvetrack_msgs/Clock.h"
+#include "curvetrack_msgs/ControlCommand.h"
+#include "curvetrack_msgs/EpisodeStart.h"
+#include "curvetrack_msgs/Gnss.h"
+#include "curvetrack_msgs/Imu.h"
+#include "curvetrack_msgs/Path.h"
+#include "curvetrack_msgs/SimCommand.h"
+#include "curvetrack_msgs/SimTruth.h"
+#include "curvetrack_msgs/VehicleState.h"
+#include "dds/node.hpp"
+#include "service/diagnostics.hpp"
+
+namespace curvetrack::sim {
+
+// Message conversions (pure, tested without DDS).
+SimCommandData from_msg(const curvetrack_msgs::msg::SimCommand& m);
+curvetrack_msgs::msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step,
+                                         std::uint32_t episode);
+// The perfect state of publish_state: truth, zero covariance, status OK.
+curvetrack_msgs::msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns);
+curvetrack_msgs::msg::EpisodeStart episode_msg(const EpisodeStartData& e);
+curvetrack_msgs::msg::Gnss gnss_msg(const aircraft::GnssSample& s);
+curvetrack_msgs::msg::Imu imu_msg(const aircraft::ImuSample& s);
+curvetrack_msgs::msg::Airspeed airspeed_msg(const aircraft::AirspeedSample& s);
+std::int64_t seconds_to_stamp_ns(double seconds);
+
+class SimNode {
+ public:
+  SimNode(dds::Node& node, SimParams params);
+  ~SimNode();
+
+  // Runs until max_steps / duration / shutdown; prints (and writes) the summary. Returns the exit code.
+  int run();
+  std::string summary() const;
+
+ private:
+  struct VehicleIo;
+  void on_command(std::size_t vehicle, const curvetrack_msgs::msg::ControlCommand& msg);
+  void on_sim_command(std::size_t vehicle, const curvetrack_msgs::msg::SimCommand& msg);
+  void on_path(std::size_t vehicle, const curvetrack_msgs::msg::Path& msg);
+  void wait_for_peers();
+  void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
+  void update_diagnostics();
+  void log_once(const std::string& kind, const std::string& what);
+
+  dds::Node& node_;
+  SimParams params_;
+  mutable std::mutex sim_mutex_;  // guards sim_ (callbacks submit commands and paths)
+  Simulator sim_;
+  std::vector<std::unique_ptr<VehicleIo>> io_;
+  std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::Clock>> clock_pub_;
+  std::unique_ptr<service::Diagnostics> diagnostics_;
+
+  // Command slots (lockstep key / realtime latest), guarded by command_mutex_.
+  std::mutex command_mutex_;
+  std::condition_variable command_cv_;
+  std::int64_t awaited_stamp_ns_ = -1;
+  std::atomic<std::uint64_t> rejected_paths_{0};
+  std::mutex log_mutex_;
+  std::set<std::string> logged_;
+  double wall_seconds_ = 0.0;
+};
+
+}  // namespace curvetrack::sim

@@ -1,0 +1,67 @@
+// Parameters of curvetrack-sim (ROS 2 layout, block `sim:`), validated at load.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "aircraft/sensors.hpp"
+#include "config/parameter_set.hpp"
+#include "config/schema.hpp"
+#include "core/input_box.hpp"
+
+namespace curvetrack::sim {
+
+enum class SimMode { kRealtime, kLockstep };
+enum class VehicleModel { kKinematic, kFixedWing };
+// Dryden gust level, as SimCommand.gusts encodes it.
+enum class GustLevel : std::uint8_t { kNone = 0, kLight = 1, kModerate = 2 };
+
+struct InitialPose {
+  double x = 0.0, y = 0.0, psi = 0.0, airspeed = 19.0;
+};
+
+struct SimParams {
+  SimMode mode = SimMode::kRealtime;
+  VehicleModel model = VehicleModel::kKinematic;
+  double dt = 0.02;                            // sim step [s]
+  std::vector<std::string> vehicles;           // namespaces; empty: the node's namespace
+  std::uint64_t seed = 1;
+  std::uint64_t max_steps = 0;                 // 0: unlimited
+  double duration = 0.0;                       // sim seconds; 0: unlimited
+  double lockstep_timeout = 1.0;               // wall seconds per step
+  double startup_timeout = 10.0;               // wall seconds to wait for peers (lockstep)
+  double realtime_factor = 1.0;
+  bool publish_state = false;
+  bool wait_for_truth_reader = false;         // lockstep start: also wait for a sim/truth reader
+  bool publish_sensors = true;
+  std::vector<InitialPose> initial_poses{InitialPose{}};  // one for all, or one per vehicle
+  double altitude = 100.0;                     // [m]
+  InputBox box;
+  Eigen::Vector2d steady_wind = Eigen::Vector2d::Zero();  // ENU [m/s]
+  GustLevel gusts = GustLevel::kNone;
+  double integration_step = 0.01;              // fixed_wing RK4 step [s]
+  aircraft::GnssParams gnss;
+  aircraft::ImuParams imu;
+  aircraft::AirspeedParams airspeed;
+  double map_radius = 100000.0;                // resets beyond |x| or |y| > this are refused [m]
+  double max_wind = 40.0;                      // SET_WIND beyond this speed is refused [m/s]
+  std::string summary_file;                    // "" = print only
+
+  static config::Schema schema();
+  static SimParams from(const config::ParameterSet& p);
+
+  std::int64_t dt_ns() const;
+  const InitialPose& initial_pose(std::size_t vehicle) const
+  {
+    return initial_poses.size() == 1 ? initial_poses[0] : initial_poses.at(vehicle);
+  }
+  // Throws std::invalid_argument (for structs built in code, e.g. tests and benchmarks).
+  void validate() const;
+};
+
+const char* to_string(SimMode m);
+const char* to_string(VehicleModel m);
+
+}  // namespace curvetrack::sim

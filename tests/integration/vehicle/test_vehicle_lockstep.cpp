@@ -1,0 +1,250 @@
+// The vehicle side over real processes and Fast DDS in lockstep: curvetrack-sim (+ curvetrack-
+// estimator) + curvetrack-scripted-commander, which answers every state and records sim/truth and
+// state. The estimate tracks truth; one seed gives one truth stream; bad sim commands are refused
+// and counted while the sim keeps stepping; bad parameters exit 2 before any DDS entity.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/process.hpp"
+
+using curvetrack::test::bin;
+using curvetrack::test::ChildProcess;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string read_file(const std::string& path)
+{
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// CSV rows (after the header) as numbers, keyed by the first column (stamp_ns).
+std::map<long long, std::vector<double>> read_csv(const std::string& path)
+{
+  std::map<long long, std::vector<double>> rows;
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);  // header
+  while (std::getline(f, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> row;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    if (!row.empty()) rows[static_cast<long long>(row[0])] = row;
+  }
+  return rows;
+}
+
+// "key: value" of the first line starting with `key:` (after indentation) in the summary.
+long long summary_value(const std::string& summary, const std::string& key)
+{
+  std::stringstream ss(summary);
+  std::string line;
+  while (std::getline(ss, line)) {
+    const auto k = line.find_first_not_of(' ');
+    if (k != std::string::npos && line.compare(k, key.size() + 1, key + ":") == 0)
+      return std::stoll(line.substr(k + key.size() + 1));
+  }
+  return -1;
+}
+
+struct RunResult {
+  std::string dir;
+  std::string truth_csv, state_csv, summary;
+  std::optional<int> sim_rc;
+  std::string describe;
+};
+
+RunResult run_lockstep(const std::vector<std::string>& sim_params, bool with_estimator,
+                       const std::vector<std::string>& commander_args = {})
+{
+  RunResult r;
+  r.dir = curvetrack::test::make_temp_dir("curvetrack-vehicle");
+  r.truth_csv = r.dir + "/truth.csv";
+  r.state_csv = r.dir + "/state.csv";
+  const std::string summary_file = r.dir + "/summary.yaml";
+  std::unique_ptr<ChildProcess> estimator;
+  if (with_estimator)
+    estimator = std::make_unique<ChildProcess>(std::vector<std::string>{
+        bin("curvetrack-estimator"), "--ns", "/uav1", "-p", "use_sim_time:=true", "-p", "publish_mode:=clock"});
+  std::vector<std::string> cmd_argv{bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--truth-csv", r.truth_csv,
+                                    "--state-csv", r.state_csv};
+  cmd_argv.insert(cmd_argv.end(), commander_args.begin(), commander_args.end());
+  ChildProcess commander(cmd_argv);
+  std::vector<std::string> sim_argv{bin("curvetrack-sim"), "--ns", "/uav1", "-p", "mode:=lockstep", "-p",
+                                    "wait_for_truth_reader:=true", "-p", "summary_file:=" + summary_file};
+  for (const std::string& p : sim_params) {
+    sim_argv.push_back("-p");
+    sim_argv.push_back(p);
+  }
+  if (!with_estimator) sim_argv.insert(sim_argv.end(), {"-p", "publish_state:=true"});
+  ChildProcess sim(sim_argv);
+  r.sim_rc = sim.wait_for_exit(60s);
+  commander.signal(SIGTERM);
+  commander.wait_for_exit(10s);
+  if (estimator) {
+    estimator->signal(SIGTERM);
+    estimator->wait_for_exit(10s);
+  }
+  r.summary = read_file(summary_file);
+  r.describe = sim.describe() + commander.describe() + (estimator ? estimator->describe() : "");
+  return r;
+}
+
+}  // namespace
+
+TEST(VehicleLockstep, EstimateTracksTruthOnTheFixedWingInGusts)
+{
+  const int steps = 1500;  // 30 s at dt 0.02
+  const RunResult r = run_lockstep({"model:=fixed_wing", "wind.gusts:=light", "seed:=3", "max_steps:=" + std::to_string(steps)},
+                                   /*with_estimator=*/true);
+  ASSERT_EQ(r.sim_rc, std::optional<int>(0)) << r.describe;
+  EXPECT_EQ(summary_value(r.summary, "steps"), steps) << r.summary;
+  // Only the very first step may time out (before the first state crossed discovery).
+  EXPECT_LE(summary_value(r.summary, "lockstep_timeouts"), 1) << r.summary;
+  const auto truth = read_csv(r.truth_csv);
+  const auto state = read_csv(r.state_csv);
+  EXPECT_GE(truth.size(), static_cast<std::size_t>(steps * 0.99)) << r.describe;
+  double sum_sq = 0.0;
+  int n = 0, ok = 0;
+  for (const auto& [stamp, s] : state) {
+    if (stamp < 3'000'000'000LL) continue;  // initialisation and the first fixes
+    const auto t = truth.find(stamp);
+    if (t == truth.end()) continue;
+    sum_sq += std::pow(s[1] - t->second[3], 2) + std::pow(s[2] - t->second[4], 2);
+    ++n;
+    if (s[8] == 0) ++ok;
+  }
+  ASSERT_GT(n, steps / 2) << "too few state/truth pairs\n" << r.describe;
+  const double rmse = std::sqrt(sum_sq / n);
+  std::cout << "position RMSE " << rmse << " m over " << n << " states\n";
+  // GNSS white noise is 0.5 m per axis at 5 Hz; the filter does better (0.2-0.3 m measured).
+  EXPECT_LT(rmse, 1.0) << "position RMSE " << rmse << " m over " << n << " states";
+  EXPECT_GE(ok, n * 95 / 100) << "states with status OK";
+}
+
+TEST(VehicleLockstep, SameSeedGivesIdenticalTruthStreamAndAnotherSeedDoesNot)
+{
+  const std::vector<std::string> base{"model:=fixed_wing", "wind.gusts:=moderate", "max_steps:=400"};
+  auto with_seed = [&](const std::string& seed) {
+    std::vector<std::string> p = base;
+    p.push_back("seed:=" + seed);
+    return run_lockstep(p, /*with_estimator=*/false);
+  };
+  const RunResult a = with_seed("7");
+  const RunResult b = with_seed("7");
+  const RunResult c = with_seed("8");
+  ASSERT_EQ(a.sim_rc, std::optional<int>(0)) << a.describe;
+  ASSERT_EQ(b.sim_rc, std::optional<int>(0)) << b.describe;
+  ASSERT_EQ(c.sim_rc, std::optional<int>(0)) << c.describe;
+  const std::string ta = read_file(a.truth_csv), tb = read_file(b.truth_csv), tc = read_file(c.truth_csv);
+  EXPECT_EQ(std::count(ta.begin(), ta.end(), '\n'), 401) << "header + one row per step";
+  EXPECT_EQ(ta, tb) << "same seed, different truth streams";
+  EXPECT_NE(ta, tc) << "the seed must matter (gusts)";
+}
+
+TEST(VehicleLockstep, BadSimCommandsAreRejectedAndCountedWhileTheSimKeepsStepping)
+{
+  const RunResult r = run_lockstep({"model:=kinematic", "max_steps:=150", "map_radius:=5000"}, /*with_estimator=*/false,
+                                   {"--bad-sim-commands", "--clip-at-step", "10"});
+  ASSERT_EQ(r.sim_rc, std::optional<int>(0)) << r.describe;
+  EXPECT_EQ(summary_value(r.summary, "steps"), 150) << r.summary;
+  EXPECT_EQ(summary_value(r.summary, "rejected_sim_commands"), 4) << r.summary;
+  for (const char* why : {"non-finite field", "unknown vehicle", "reset off the map", "no path for a Frenet reset"})
+    EXPECT_NE(r.summary.find(std::string("\"") + why + "\": 1"), std::string::npos) << why << "\n" << r.summary;
+  EXPECT_EQ(summary_value(r.summary, "clipped_commands"), 1) << r.summary;
+  EXPECT_EQ(summary_value(r.summary, "resets"), 1) << r.summary;
+  EXPECT_EQ(summary_value(r.summary, "episode"), 1) << r.summary;
+  // The good reset took effect and the new episode ran on.
+  const auto truth = read_csv(r.truth_csv);
+  const std::vector<double>* first_of_episode1 = nullptr;
+  int episode1_rows = 0;
+  for (const auto& [stamp, row] : truth) {
+    if (row[2] != 1) continue;
+    if (!first_of_episode1) first_of_episode1 = &row;
+    ++episode1_rows;
+  }
+  ASSERT_NE(first_of_episode1, nullptr) << r.describe;
+  EXPECT_EQ((*first_of_episode1)[1], 0) << "step counter restarts at the reset";
+  EXPECT_NEAR((*first_of_episode1)[3], 100.0, 1e-9);
+  EXPECT_NEAR((*first_of_episode1)[4], 50.0, 1e-9);
+  EXPECT_GT(episode1_rows, 80);
+  EXPECT_EQ(truth.rbegin()->second[15], 1) << "clipped count in the truth stream";
+  EXPECT_LE(summary_value(r.summary, "lockstep_timeouts"), 1) << r.summary;
+}
+
+TEST(VehicleLockstep, BadParametersExitWithCode2BeforeAnyDds)
+{
+  ChildProcess sim({bin("curvetrack-sim"), "-p", "model:=glider"});
+  EXPECT_EQ(sim.wait_for_exit(10s), std::optional<int>(2)) << sim.describe();
+  EXPECT_NE(sim.errors().find("model"), std::string::npos) << sim.describe();
+  ChildProcess estimator({bin("curvetrack-estimator"), "-p", "publish_mode:=clock"});
+  EXPECT_EQ(estimator.wait_for_exit(10s), std::optional<int>(2)) << estimator.describe();
+  EXPECT_NE(estimator.errors().find("use_sim_time"), std::string::npos) << estimator.describe();
+}
+
+TEST(VehicleLockstep, TwoVehiclesInOneSimAreSteppedTogetherAndIndependently)
+{
+  const std::string dir = curvetrack::test::make_temp_dir("curvetrack-vehicle2");
+  ChildProcess uav1({bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--truth-csv", dir + "/uav1.csv"});
+  ChildProcess uav2({bin("curvetrack-scripted-commander"), "--ns", "/uav2", "--truth-csv", dir + "/uav2.csv", "--constant"});
+  ChildProcess sim({bin("curvetrack-sim"), "-p", "mode:=lockstep", "-p", "vehicles:=[/uav1, /uav2]", "-p",
+                    "initial_poses:=[0, 0, 0, 19, 0, 500, 3.14, 19]", "-p", "publish_state:=true", "-p",
+                    "wait_for_truth_reader:=true", "-p", "max_steps:=300", "-p", "summary_file:=" + dir + "/summary.yaml"});
+  ASSERT_EQ(sim.wait_for_exit(60s), std::optional<int>(0)) << sim.describe() << uav1.describe() << uav2.describe();
+  uav1.signal(SIGTERM);
+  uav2.signal(SIGTERM);
+  uav1.wait_for_exit(10s);
+  uav2.wait_for_exit(10s);
+  const std::string summary = read_file(dir + "/summary.yaml");
+  EXPECT_NE(summary.find("\"/uav2\":"), std::string::npos) << summary;
+  const auto a = read_csv(dir + "/uav1.csv");
+  const auto b = read_csv(dir + "/uav2.csv");
+  ASSERT_EQ(a.size(), 300u);
+  ASSERT_EQ(b.size(), 300u);
+  // uav2 flies the constant command straight west from y = 500; uav1 its scripted turns.
+  EXPECT_NEAR(b.rbegin()->second[4], 500.0 + 19.0 * 6.0 * std::sin(3.14), 0.5);
+  EXPECT_LT(b.rbegin()->second[3], -100.0);
+  EXPECT_GT(a.rbegin()->second[3], 100.0);
+  EXPECT_NE(a.rbegin()->second[14], 0.0) << "uav1 got its own (turning) commands";
+  EXPECT_EQ(b.rbegin()->second[14], 0.0);
+}
+
+TEST(VehicleLockstep, SimWaitingForPeersStopsCleanlyOnSigtermAndPrintsItsSummary)
+{
+  ChildProcess sim({bin("curvetrack-sim"), "--ns", "/lonely", "-p", "mode:=lockstep", "-p", "startup_timeout:=30"});
+  ASSERT_TRUE(sim.wait_for_output("waiting up to", 30s)) << sim.describe();
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait_for_exit(2s), std::optional<int>(0)) << sim.describe();
+  EXPECT_NE(sim.output().find("lockstep_timeouts:"), std::string::npos) << sim.describe();
+}
+
+TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
+{
+  // Realtime for 2.5 s of wall time, so the 1 Hz diagnostics are published while the sim runs
+  // (the realtime sim does not wait for peers; the commander counts its own steps).
+  ChildProcess commander({bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--bad-sim-commands", "--clip-at-step", "10"});
+  ChildProcess sim({bin("curvetrack-sim"), "--ns", "/uav1", "-p", "mode:=realtime", "-p", "publish_state:=true", "-p",
+                    "duration:=2.5"});
+  ASSERT_EQ(sim.wait_for_exit(30s), std::optional<int>(0)) << sim.describe();
+  commander.signal(SIGTERM);
+  ASSERT_EQ(commander.wait_for_exit(10s), std::optional<int>(0)) << commander.describe();
+  const std::string out = commander.output();
+  EXPECT_NE(out.find("sim diagnostics level 1"), std::string::npos) << "WARN after a clipped command\n" << out;
+  EXPECT_NE(out.find(" clipped_commands=1"), std::string::npos) << out;
+  EXPECT_NE(out.find(" rejected_sim_commands=4"), std::string::npos) << out;
+  EXPECT_NE(out.find(" resets=1"), std::string::npos) << out;
+  EXPECT_NE(sim.output().find("clipped_commands: 1"), std::string::npos) << sim.output();
+}

@@ -1,0 +1,59 @@
+// The sim's DDS message mapping (pure functions: no DDS entity is created).
+#include <gtest/gtest.h>
+
+#include "dds/time_msg.hpp"
+#include "sim/sim_node.hpp"
+
+using namespace curvetrack::sim;
+
+TEST(SimMessages, TruthAndPerfectStateCarryTheTruthAndTheStamp)
+{
+  curvetrack::aircraft::TruthState t;
+  t.x = 1.5;
+  t.y = -2.0;
+  t.psi = 0.25;
+  t.airspeed = 19.0;
+  t.vx = 3.0;
+  t.vy = 4.0;
+  t.yaw_rate = 0.1;
+  t.clipped_commands = 3;
+  const auto m = truth_msg(t, 1'020'000'000, 51, 2);
+  EXPECT_EQ(curvetrack::dds::from_time_msg(m.header().stamp()), 1'020'000'000);
+  EXPECT_EQ(m.step(), 51u);
+  EXPECT_EQ(m.episode(), 2u);
+  EXPECT_EQ(m.x(), 1.5);
+  EXPECT_EQ(m.clipped_commands(), 3u);
+  const auto s = perfect_state_msg(t, 1'020'000'000);
+  EXPECT_EQ(s.v(), 19.0);
+  EXPECT_EQ(s.psi_rate(), 0.1);
+  EXPECT_DOUBLE_EQ(s.ground_speed(), 5.0);
+  EXPECT_EQ(s.status(), 0);
+}
+
+TEST(SimMessages, SensorStampsRoundToTheNanosecond)
+{
+  curvetrack::aircraft::GnssSample g;
+  g.stamp = 0.1 + 0.2;  // 0.30000000000000004
+  EXPECT_EQ(curvetrack::dds::from_time_msg(gnss_msg(g).header().stamp()), 300'000'000);
+  EXPECT_EQ(seconds_to_stamp_ns(12.34), 12'340'000'000);
+}
+
+TEST(SimMessages, SimCommandFieldsMapOneToOne)
+{
+  curvetrack_msgs::msg::SimCommand m;
+  m.kind(1);
+  m.vehicle("/uav2");
+  m.episode(9);
+  m.s0(12.0);
+  m.y_e(-3.0);
+  m.gusts(2);
+  m.seed(77);
+  const SimCommandData c = from_msg(m);
+  EXPECT_EQ(c.kind, 1);
+  EXPECT_EQ(c.vehicle, "/uav2");
+  EXPECT_EQ(c.episode, 9u);
+  EXPECT_EQ(c.s0, 12.0);
+  EXPECT_EQ(c.y_e, -3.0);
+  EXPECT_EQ(c.gusts, 2);
+  EXPECT_EQ(c.seed, 77u);
+}
