@@ -68,6 +68,13 @@ config::Schema SimParams::schema()
   s.add_string("wind.gusts", "none", "Dryden gusts (low-altitude sets of Beard & McLain Table 4.1)")
       .one_of({"none", "light", "moderate"});
   s.add_double("fixed_wing.integration_step", d.integration_step, "s", "fixed_wing RK4 step").greater_than(0.0).max(0.05);
+  s.add_double("fixed_wing.mass", d.mass, "kg",
+               "airframe mass; 0 = the published Aerosonde (13.5 kg); otherwise inertia scales with it")
+      .range(0.0, 100.0);
+  s.add_double("fixed_wing.airspeed_min", d.airspeed_min, "m/s",
+               "autopilot stall protection: airspeed commands below are raised to this").greater_than(0.0);
+  s.add_double("fixed_wing.design_airspeed", d.design_airspeed, "m/s",
+               "trim speed at which the autopilot gains are designed").greater_than(0.0);
   add_timing(s, "gnss", d.gnss.rate, d.gnss.latency, "GNSS");
   add_noise(s, "gnss.position", d.gnss.position, "m", "GNSS horizontal position per axis");
   add_noise(s, "gnss.altitude", d.gnss.altitude, "m", "GNSS altitude");
@@ -128,6 +135,10 @@ SimParams SimParams::from(const config::ParameterSet& p)
   const std::string& gusts = p.get_string("wind.gusts");
   r.gusts = gusts == "light" ? GustLevel::kLight : gusts == "moderate" ? GustLevel::kModerate : GustLevel::kNone;
   r.integration_step = p.get_double("fixed_wing.integration_step");
+  r.mass = p.get_double("fixed_wing.mass");
+  if (r.mass != 0.0 && r.mass < 1.0) throw p.error("fixed_wing.mass", "must be 0 (published) or at least 1 kg");
+  r.airspeed_min = p.get_double("fixed_wing.airspeed_min");
+  r.design_airspeed = p.get_double("fixed_wing.design_airspeed");
   r.gnss.rate = p.get_double("gnss.rate");
   r.gnss.latency = p.get_double("gnss.latency");
   r.gnss.position = noise(p, "gnss.position");

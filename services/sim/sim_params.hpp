@@ -42,6 +42,11 @@ struct SimParams {
   Eigen::Vector2d steady_wind = Eigen::Vector2d::Zero();  // ENU [m/s]
   GustLevel gusts = GustLevel::kNone;
   double integration_step = 0.01;              // fixed_wing RK4 step [s]
+  // fixed_wing airframe variant: 0 keeps the published Aerosonde mass (13.5 kg); another mass
+  // scales the inertia with it (same shape, lighter build) so slower speeds can be flown.
+  double mass = 0.0;                           // [kg]
+  double airspeed_min = 16.0;                  // autopilot stall protection floor [m/s]
+  double design_airspeed = 19.0;               // trim point the autopilot gains are designed at [m/s]
   aircraft::GnssParams gnss;
   aircraft::ImuParams imu;
   aircraft::AirspeedParams airspeed;

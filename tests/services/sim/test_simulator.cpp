@@ -270,3 +270,31 @@ TEST(Simulator, VehiclesAreIndependent)
   EXPECT_EQ(two.episode(1), 1u);
   EXPECT_GT(two.truth(1).x, 400.0);
 }
+
+TEST(Simulator, LightAirframeVariantHoldsTheHilSpeedRangeThePublishedOneCannot)
+{
+  // The HIL box (10 <= u_v <= 18, v_d = 15) is below the published Aerosonde's 14.5 m/s minimum
+  // level-flight speed; the 7 kg variant (inertia scaled) trims down to 10.5 m/s.
+  auto fly_at = [](double mass, double airspeed_min, double command) {
+    SimParams p = params(VehicleModel::kFixedWing);
+    p.box = curvetrack::InputBox{10.0, 18.0, 0.6};
+    p.mass = mass;
+    p.airspeed_min = airspeed_min;
+    p.design_airspeed = 15.0;
+    p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 15.0}};
+    Simulator sim(p);
+    curvetrack::aircraft::TruthState last;
+    for (int k = 0; k < 1500; ++k) {  // 30 s
+      last = sim.begin_step()[0].truth;
+      sim.set_command(0, command, 0.0);
+      sim.end_step();
+    }
+    return last;
+  };
+  const auto light = fly_at(7.0, 11.0, 12.0);
+  EXPECT_NEAR(light.airspeed, 12.0, 0.5);
+  EXPECT_NEAR(light.z, 100.0, 5.0);
+  // The published airframe refuses the same command: its autopilot floor keeps it at 16 m/s.
+  const auto published = fly_at(0.0, 16.0, 12.0);
+  EXPECT_GT(published.airspeed, 15.0);
+}
