@@ -16,3 +16,6 @@ curvetrack_add_gtest(test_integration_multi_host
   LABELS integration
   TIMEOUT 120)
 add_dependencies(test_integration_multi_host curvetrack-dds-probe)
+add_subdirectory(vehicle)
+add_subdirectory(flight)
+add_subdirectory(tools)

@@ -1,0 +1,361 @@
+#include "controller/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/controller_factory.hpp"
+#include "control/feedforward.hpp"
+#include "control/irl_controller.hpp"
+#include "learning/policy_iteration.hpp"
+#include "time/time_point.hpp"
+
+namespace curvetrack::controller {
+
+namespace msg = curvetrack_msgs::msg;
+
+const char* to_string(PolicyDecision d)
+{
+  switch (d) {
+    case PolicyDecision::kApplied: return "applied";
+    case PolicyDecision::kDuplicate: return "duplicate";
+    case PolicyDecision::kOlder: return "not newer";
+    case PolicyDecision::kUnknownBasis: return "unknown basis";
+    case PolicyDecision::kWrongSize: return "wrong size";
+    case PolicyDecision::kNonFinite: return "non-finite weight";
+    case PolicyDecision::kInvalidCost: return "invalid cost";
+    case PolicyDecision::kNotIrl: return "not an irl controller";
+  }
+  return "?";
+}
+
+namespace {
+
+double seconds(std::int64_t ns) { return time::to_seconds(ns); }
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+OnboardController::OnboardController(ControllerParams params, std::optional<learning::PolicyFile> initial)
+    : params_(std::move(params))
+{
+  cost_.Q = Eigen::Vector3d(params_.q_diag[0], params_.q_diag[1], params_.q_diag[2]).asDiagonal();
+  cost_.r = Eigen::Vector2d(params_.r_diag[0], params_.r_diag[1]);
+  if (initial) {
+    if (params_.kind != "irl") throw std::invalid_argument("controller: a policy file needs kind irl");
+    initial->policy.validate();
+    PolicyDefinition def;
+    def.version = 0;
+    def.basis = initial->policy.basis;
+    def.weights = initial->policy.weights;
+    def.cost = initial->policy.cost;
+    policy_ = def;
+    initial_from_file_ = true;
+  }
+}
+
+std::string OnboardController::set_path(const msg::Path& m)
+{
+  if (m.path_id() != 0 && m.path_id() == path_id_) return "";
+  auto refuse = [this](const std::string& why) {
+    ++counters_.rejected_paths;
+    return "mission/path refused: " + why;
+  };
+  if (m.path_id() == 0) return refuse("path_id 0");
+  const InputBox box{m.box().v_min(), m.box().v_max(), m.box().w_max()};
+  if (const std::string why = box.validation_error(); !why.empty()) return refuse("box: " + why);
+  if (!(m.v_d() > box.v_min && m.v_d() < box.v_max)) return refuse("v_d outside the speed box (Assumption 1)");
+  std::optional<path::Path> p;
+  try {
+    std::vector<Eigen::Vector2d> cps;
+    for (const auto& c : m.control_points()) cps.emplace_back(c.x(), c.y());
+    p.emplace(std::move(cps), m.closed());
+  } catch (const std::exception& e) {
+    return refuse(e.what());
+  }
+  path_ = std::move(p);
+  path_id_ = m.path_id();
+  v_d_ = m.v_d();
+  box_ = box;
+  vtp_.reset();
+  close_interval(false);
+  ++counters_.paths_applied;
+  if (params_.kind == "irl" && !policy_) {
+    // The LQR initial policy (ALGORITHM.md 7) needs v_d: it is built with the first path.
+    auto basis = std::shared_ptr<const control::CriticBasis>(control::make_basis(params_.basis, params_.basis_params));
+    PolicyDefinition def;
+    def.version = 0;
+    def.basis = basis;
+    def.weights = learning::lqr_initial_weights(*basis, v_d_, cost_);
+    def.cost = cost_;
+    policy_ = def;
+  }
+  rebuild_controller();
+  if (pending_episode_ && (pending_episode_->path_id() == path_id_ || pending_episode_->kind() == 0)) {
+    msg::EpisodeStart ep = *pending_episode_;
+    pending_episode_.reset();
+    have_episode_ = false;
+    on_episode(ep);
+  }
+  return "";
+}
+
+void OnboardController::rebuild_controller()
+{
+  if (!path_) return;
+  if (params_.kind == "irl") {
+    control::CriticPolicy cp;
+    cp.basis = policy_->basis;
+    cp.weights = policy_->weights;
+    cp.cost = policy_->cost;
+    cp.box = box_;
+    law_ = std::make_unique<control::IrlController>(cp);
+  } else {
+    law_ = control::make_baseline(params_.kind, box_);
+  }
+}
+
+PolicyDecision OnboardController::offer_policy(const msg::Policy& m, std::string* why)
+{
+  auto decide = [&](PolicyDecision d, const std::string& text) {
+    if (why) *why = text;
+    if (d == PolicyDecision::kApplied) ++counters_.policies_applied;
+    else if (d == PolicyDecision::kDuplicate) ++counters_.duplicate_policies;
+    else ++counters_.rejected_policies;
+    return d;
+  };
+  if (params_.kind != "irl") return decide(PolicyDecision::kNotIrl, "controller kind is " + params_.kind);
+  const std::uint32_t current = policy_ ? policy_->version : 0;
+  const bool have_any = policy_.has_value();
+  if (have_any && m.version() <= current) {
+    if (m.version() == current && policy_->basis && policy_->basis->name() == m.basis() &&
+        static_cast<int>(m.weights().size()) == policy_->weights.size()) {
+      bool same = true;
+      for (int i = 0; i < policy_->weights.size(); ++i) same = same && policy_->weights[i] == m.weights()[i];
+      if (same) return decide(PolicyDecision::kDuplicate, "version " + std::to_string(m.version()) + " already flown");
+    }
+    // Version 0 is the controller's own initial policy: any learner version >= 1 replaces it.
+    if (!(current == 0 && m.version() > 0))
+      return decide(PolicyDecision::kOlder, "version " + std::to_string(m.version()) + " is not newer than " + std::to_string(current));
+  }
+  std::shared_ptr<const control::CriticBasis> basis;
+  try {
+    basis = control::make_basis(m.basis(), m.basis_params());
+  } catch (const std::exception& e) {
+    return decide(PolicyDecision::kUnknownBasis, e.what());
+  }
+  if (static_cast<int>(m.weights().size()) != basis->size())
+    return decide(PolicyDecision::kWrongSize, "basis " + m.basis() + " has " + std::to_string(basis->size()) + " weights, got " +
+                                                  std::to_string(m.weights().size()));
+  Eigen::VectorXd W(basis->size());
+  for (int i = 0; i < basis->size(); ++i) {
+    if (!finite(m.weights()[i])) return decide(PolicyDecision::kNonFinite, "weight " + std::to_string(i) + " is not finite");
+    W[i] = m.weights()[i];
+  }
+  control::CostWeights cost;
+  for (int i = 0; i < 9; ++i) cost.Q(i / 3, i % 3) = m.q()[i];
+  cost.r = Eigen::Vector2d(m.r()[0], m.r()[3]);
+  if (const std::string bad = cost.validation_error(); !bad.empty()) return decide(PolicyDecision::kInvalidCost, bad);
+  PolicyDefinition def{m.version(), basis, W, cost};
+  policy_ = def;
+  rebuild_controller();  // between two steps: the node serialises this with on_state
+  return decide(PolicyDecision::kApplied, "version " + std::to_string(m.version()));
+}
+
+void OnboardController::restart_vtp(double s0, double t0)
+{
+  if (!path_) return;
+  const double s = path_->closed() ? s0 : std::clamp(s0, 0.0, path_->length());
+  vtp_.emplace(*path_, v_d_, s, t0);
+  if (law_) law_->reset();
+}
+
+bool OnboardController::on_episode(const msg::EpisodeStart& m)
+{
+  const std::int64_t t_r = time::from_idl(m.header().stamp());
+  if (have_episode_ && m.episode() == episode_ && t_r == episode_stamp_ns_) return false;
+  if (!path_ || (m.kind() == 1 && m.path_id() != path_id_)) {
+    pending_episode_ = m;  // applied when its path arrives
+    return false;
+  }
+  episode_ = m.episode();
+  have_episode_ = true;
+  episode_stamp_ns_ = t_r;
+  ++counters_.episodes;
+  double s0 = m.s0();
+  if (m.kind() == 0) s0 = path_->nearest(m.x(), m.y());  // a pose reset: the VTP starts abeam the vehicle
+  restart_vtp(s0, seconds(t_r));
+  close_interval(interval_open_);
+  have_next_interval_ = false;
+  return have_state_ && last_stamp_ns_ >= t_r;
+}
+
+void OnboardController::close_interval(bool count_drop)
+{
+  if (interval_open_ && count_drop) ++counters_.dropped_intervals;
+  interval_open_ = false;
+}
+
+std::optional<StepOutput> OnboardController::on_state(const msg::VehicleState& m) { return step(m, false); }
+
+std::optional<StepOutput> OnboardController::recompute()
+{
+  if (!have_state_) return std::nullopt;
+  return step(last_state_, true);
+}
+
+msg::ControlCommand OnboardController::make_safe(std::int64_t now_ns)
+{
+  msg::ControlCommand c;
+  time::to_idl(now_ns, c.header().stamp());
+  time::to_idl(now_ns, c.state_stamp());
+  c.u_v(std::clamp(v_d_, box_.v_min, box_.v_max));
+  c.u_w(0.0);
+  c.controller("safe");
+  c.policy_version(policy_version());
+  c.episode(episode_);
+  c.safe_mode(true);
+  return c;
+}
+
+std::optional<msg::ControlCommand> OnboardController::safe_command(std::int64_t now_ns)
+{
+  if (!path_ || !have_state_) return std::nullopt;
+  if (now_ns - last_stamp_ns_ <= time::seconds_to_nanoseconds(params_.state_timeout)) return std::nullopt;
+  safe_mode_ = true;
+  ++counters_.stale_state;
+  close_interval(interval_open_);
+  return make_safe(now_ns);
+}
+
+std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bool recomputing)
+{
+  if (!path_) {
+    ++counters_.states_without_path;
+    return std::nullopt;
+  }
+  const double heading = params_.heading_source == "course" ? m.course() : m.psi();
+  if (!finite(m.x()) || !finite(m.y()) || !finite(heading)) {
+    ++counters_.rejected_states;
+    return std::nullopt;
+  }
+  const std::int64_t t_ns = time::from_idl(m.header().stamp());
+  if (!recomputing && have_state_ && t_ns <= last_stamp_ns_) {
+    ++counters_.old_states;
+    return std::nullopt;
+  }
+  if (have_episode_ && t_ns < episode_stamp_ns_) {
+    ++counters_.old_states;
+    return std::nullopt;
+  }
+  last_state_ = m;
+  last_stamp_ns_ = t_ns;
+  have_state_ = true;
+  safe_mode_ = false;
+  const double t = seconds(t_ns);
+  if (!vtp_) restart_vtp(path_->nearest(m.x(), m.y()), t);
+
+  const path::VtpState ref = vtp_->at(t);
+  control::ControlContext ctx;
+  ctx.vehicle = {m.x(), m.y(), heading};
+  ctx.vtp = ref.point;
+  ctx.v_d = v_d_;
+  ctx.path = &*path_;
+  control::ControlCommand cmd = law_->compute(ctx);
+
+  StepOutput out;
+  if (!finite(cmd.u_v) || !finite(cmd.u_w)) {
+    ++counters_.nonfinite_commands;
+    out.command = make_safe(t_ns);
+    out.command.episode(episode_);
+    close_interval(interval_open_);
+    return out;
+  }
+  if (!box_.contains(cmd.u_v, cmd.u_w)) {
+    ++counters_.clipped_commands;  // a defect of the law: counted, and never sent outside the box
+    cmd.u_v = std::clamp(cmd.u_v, box_.v_min, box_.v_max);
+    cmd.u_w = std::clamp(cmd.u_w, -box_.w_max, box_.w_max);
+    cmd.u_tilde = Eigen::Vector2d(cmd.u_v, cmd.u_w) - cmd.u_bar;
+  }
+  const control::CostWeights& cost = (params_.kind == "irl" && policy_) ? policy_->cost : cost_;
+  const double E = control::state_cost(cmd.error, cost.Q);
+  const double U = control::input_cost(cmd.u_tilde, control::feedback_bounds(cmd.u_bar, box_), cost.r);
+
+  msg::ControlCommand& c = out.command;
+  time::to_idl(t_ns, c.header().stamp());
+  c.header().frame_id("body");
+  time::to_idl(t_ns, c.state_stamp());
+  c.u_v(cmd.u_v);
+  c.u_w(cmd.u_w);
+  c.controller(params_.kind);
+  c.policy_version(policy_version());
+  c.episode(episode_);
+  c.safe_mode(false);
+
+  msg::TrackingStatus& ts = out.tracking;
+  time::to_idl(t_ns, ts.header().stamp());
+  ts.header().frame_id("enu");
+  ts.path_id(path_id_);
+  ts.x_e(cmd.error.x());
+  ts.y_e(cmd.error.y());
+  ts.psi_e(cmd.error.z());
+  ts.s(ref.point.s);
+  ts.x_d(ref.point.x);
+  ts.y_d(ref.point.y);
+  ts.psi_d(ref.point.psi);
+  ts.kappa_d(ref.point.kappa);
+  ts.u_bar_v(cmd.u_bar.x());
+  ts.u_bar_w(cmd.u_bar.y());
+  ts.u_tilde_v(cmd.u_tilde.x());
+  ts.u_tilde_w(cmd.u_tilde.y());
+  ts.cost_rate(E + U);
+  ts.end_reached(ref.end_reached);
+
+  if (params_.kind == "irl" && params_.publish_samples) {
+    const std::int64_t T_ns = time::seconds_to_nanoseconds(params_.sample_interval);
+    const std::int64_t gap_ns = time::seconds_to_nanoseconds(params_.max_step_gap);
+    if (interval_open_) {
+      const std::int64_t dt_ns = t_ns - prev_ns_;
+      if (recomputing || dt_ns <= 0 || dt_ns > gap_ns || interval_version_ != policy_version() || interval_episode_ != episode_) {
+        close_interval(true);
+        have_next_interval_ = false;
+      } else {
+        const double dt = seconds(dt_ns);
+        rho_ += 0.5 * (prev_E_ + E) * dt + prev_U_ * dt;
+        if (t_ns - interval_start_ns_ >= T_ns - 1000) {  // 1 us slack for stamp rounding
+          msg::IrlSample s;
+          time::to_idl(t_ns, s.header().stamp());
+          s.policy_version(interval_version_);
+          s.episode(interval_episode_);
+          s.sequence_number(++sequence_);
+          for (int i = 0; i < 3; ++i) {
+            s.e_start()[i] = interval_e_start_[i];
+            s.e_end()[i] = cmd.error[i];
+          }
+          s.rho(rho_);
+          s.interval(seconds(t_ns - interval_start_ns_));
+          out.sample = s;
+          ++counters_.samples;
+          interval_open_ = false;
+          next_interval_ns_ = interval_start_ns_ + std::max(T_ns, time::seconds_to_nanoseconds(params_.sample_spacing));
+          have_next_interval_ = true;
+        }
+      }
+    }
+    if (!interval_open_ && (!have_next_interval_ || t_ns >= next_interval_ns_ - 1000)) {
+      interval_open_ = true;
+      interval_start_ns_ = t_ns;
+      interval_e_start_ = cmd.error;
+      rho_ = 0.0;
+      interval_version_ = policy_version();
+      interval_episode_ = episode_;
+    }
+    prev_ns_ = t_ns;
+    prev_E_ = E;
+    prev_U_ = U;
+  }
+  return out;
+}
+
+}  // namespace curvetrack::controller

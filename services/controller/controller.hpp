@@ -1,0 +1,153 @@
+// The onboard controller's logic, without DDS (one thread at a time: the node serialises calls).
+//
+// * Path: rebuilt exactly from the control points of mission/path; a new path id restarts the VTP.
+// * VTP: s(t) = s0 + v_d (t - t0) evaluated at the stamp of each state (states and /clock share one
+//   time base). Without an episode, the first state after a path starts it at the nearest point;
+//   an EpisodeStart restarts it at (s0, t_r) and states stamped before t_r are ignored.
+// * Command: the kind of the parameters (irl, plos, nlgl, bs) through control::Controller; a
+//   non-finite command is replaced by the safe command, one outside the box is clamped and counted
+//   (never sent outside the box).
+// * IRL samples (irl kind): rho = integral of E + U integrated at the control rate (trapezoid on E,
+//   U held over each step: zero-order hold), one sample per interval T, stamped with the policy
+//   version and episode; an interval is dropped on a policy switch, a new episode, or a state gap.
+// * Policy updates: applied only if newer, basis known, size matching, all weights finite.
+// * Safety: with a path and a state that is older than state_timeout, safe_command() gives
+//   u_v = v_d clamped into the box, u_w = 0 (wings level, hold heading), flagged safe_mode.
+//   No path or no state yet: no command at all.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "control/controller.hpp"
+#include "control/cost.hpp"
+#include "control/critic_basis.hpp"
+#include "controller/controller_params.hpp"
+#include "curvetrack_msgs/ControlCommand.h"
+#include "curvetrack_msgs/EpisodeStart.h"
+#include "curvetrack_msgs/IrlSample.h"
+#include "curvetrack_msgs/Path.h"
+#include "curvetrack_msgs/Policy.h"
+#include "curvetrack_msgs/TrackingStatus.h"
+#include "curvetrack_msgs/VehicleState.h"
+#include "learning/policy_file.hpp"
+#include "path/vtp.hpp"
+
+namespace curvetrack::controller {
+
+// A learned policy as flown: the version and what defines V (the box comes from the mission).
+struct PolicyDefinition {
+  std::uint32_t version = 0;
+  std::shared_ptr<const control::CriticBasis> basis;
+  Eigen::VectorXd weights;
+  control::CostWeights cost;
+};
+
+enum class PolicyDecision { kApplied, kDuplicate, kOlder, kUnknownBasis, kWrongSize, kNonFinite, kInvalidCost, kNotIrl };
+const char* to_string(PolicyDecision d);
+
+struct StepOutput {
+  curvetrack_msgs::msg::ControlCommand command;
+  curvetrack_msgs::msg::TrackingStatus tracking;
+  std::optional<curvetrack_msgs::msg::IrlSample> sample;
+};
+
+struct ControllerCounters {
+  std::int64_t paths_applied = 0;
+  std::int64_t rejected_paths = 0;
+  std::int64_t policies_applied = 0;
+  std::int64_t rejected_policies = 0;
+  std::int64_t duplicate_policies = 0;
+  std::int64_t rejected_states = 0;       // non-finite fields
+  std::int64_t old_states = 0;            // not newer than the last, or before the episode start
+  std::int64_t states_without_path = 0;
+  std::int64_t stale_state = 0;           // safe commands issued
+  std::int64_t clipped_commands = 0;      // commands clamped into the box (a defect: should stay 0)
+  std::int64_t nonfinite_commands = 0;
+  std::int64_t dropped_intervals = 0;
+  std::int64_t samples = 0;
+  std::int64_t episodes = 0;
+};
+
+class OnboardController {
+ public:
+  // initial_policy: the policy file flown from the start (irl); without it the LQR initial
+  // policy of params.basis for (v_d of the first path, Q, R) is used, version 0.
+  explicit OnboardController(ControllerParams params, std::optional<learning::PolicyFile> initial_policy = std::nullopt);
+
+  // "" when applied (or the same path id again), else why refused (counted).
+  std::string set_path(const curvetrack_msgs::msg::Path& msg);
+  // Checks and applies a policy; the reason text in *why.
+  PolicyDecision offer_policy(const curvetrack_msgs::msg::Policy& msg, std::string* why = nullptr);
+  // A new episode (duplicates of the current one are ignored). True if the last state processed is
+  // already at or after t_r: call recompute() so the sim gets a command tagged with the new episode.
+  bool on_episode(const curvetrack_msgs::msg::EpisodeStart& msg);
+  // The command for a state (nullopt: no path, non-finite, old, or before the episode start).
+  std::optional<StepOutput> on_state(const curvetrack_msgs::msg::VehicleState& msg);
+  // Recomputes for the last state after an episode restart.
+  std::optional<StepOutput> recompute();
+  // The safe command if a path is known, a state was seen and it is older than state_timeout.
+  std::optional<curvetrack_msgs::msg::ControlCommand> safe_command(std::int64_t now_ns);
+
+  bool has_path() const { return path_id_ != 0; }
+  std::uint32_t path_id() const { return path_id_; }
+  std::uint32_t episode() const { return episode_; }
+  std::uint32_t policy_version() const { return policy_ ? policy_->version : 0; }
+  const std::optional<PolicyDefinition>& policy() const { return policy_; }
+  bool in_safe_mode() const { return safe_mode_; }
+  const ControllerCounters& counters() const { return counters_; }
+  const ControllerParams& params() const { return params_; }
+
+ private:
+  std::optional<StepOutput> step(const curvetrack_msgs::msg::VehicleState& msg, bool recomputing);
+  void rebuild_controller();
+  void restart_vtp(double s0, double t0);
+  void close_interval(bool count_drop);
+  curvetrack_msgs::msg::ControlCommand make_safe(std::int64_t now_ns);
+
+  ControllerParams params_;
+  control::CostWeights cost_;  // baselines' cost rate and the initial policy's cost
+  std::optional<PolicyDefinition> policy_;
+  bool initial_from_file_ = false;
+
+  // Mission
+  std::uint32_t path_id_ = 0;
+  std::optional<path::Path> path_;
+  double v_d_ = 0.0;
+  InputBox box_;
+  std::unique_ptr<control::Controller> law_;
+  std::optional<path::VirtualTargetPoint> vtp_;
+
+  // Episode
+  std::uint32_t episode_ = 0;
+  bool have_episode_ = false;
+  std::int64_t episode_stamp_ns_ = 0;
+  std::optional<curvetrack_msgs::msg::EpisodeStart> pending_episode_;  // before the path arrived
+
+  // Last state
+  bool have_state_ = false;
+  std::int64_t last_stamp_ns_ = 0;
+  curvetrack_msgs::msg::VehicleState last_state_;
+  bool safe_mode_ = false;
+
+  // IRL interval
+  bool interval_open_ = false;
+  std::int64_t interval_start_ns_ = 0;
+  std::int64_t next_interval_ns_ = 0;
+  bool have_next_interval_ = false;
+  Eigen::Vector3d interval_e_start_ = Eigen::Vector3d::Zero();
+  double rho_ = 0.0;
+  std::uint32_t interval_version_ = 0;
+  std::uint32_t interval_episode_ = 0;
+  std::int64_t prev_ns_ = 0;
+  double prev_E_ = 0.0;
+  double prev_U_ = 0.0;
+  std::uint64_t sequence_ = 0;
+
+  ControllerCounters counters_;
+};
+
+}  // namespace curvetrack::controller

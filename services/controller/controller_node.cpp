@@ -1,0 +1,128 @@
+#include "controller/controller_node.hpp"
+
+#include <iostream>
+
+#include "dds/shutdown.hpp"
+#include "time/rate.hpp"
+
+namespace curvetrack::controller {
+
+namespace msg = curvetrack_msgs::msg;
+
+ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardController logic)
+    : node_(node), clock_(node, use_sim_time), diagnostics_(node, "controller"), logic_(std::move(logic))
+{
+  sync_counters();
+  diagnostics_.set_status(service::Level::kWarn, "waiting for mission/path");
+  command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable(10));
+  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>("control/tracking", dds::QosPreset::sensor());
+  sample_pub_ = node_.create_publisher<msg::IrlSample>("learning/samples", dds::QosPreset::samples());
+  path_sub_ = node_.create_subscription<msg::Path>("mission/path", dds::QosPreset::latched(), [this](const msg::Path& m, const dds::MessageInfo&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string why = logic_.set_path(m);
+    if (!why.empty()) log_once("path", why);
+    else {
+      std::cout << "controller: path " << m.path_id() << " (" << m.control_points().size() << " control points, v_d " << m.v_d()
+                << ")" << std::endl;
+      diagnostics_.set_status(service::Level::kOk, "tracking path " + std::to_string(m.path_id()));
+    }
+    sync_counters();
+  });
+  policy_sub_ = node_.create_subscription<msg::Policy>("learning/policy", dds::QosPreset::latched(), [this](const msg::Policy& m, const dds::MessageInfo&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string why;
+    const PolicyDecision d = logic_.offer_policy(m, &why);
+    if (d == PolicyDecision::kApplied) std::cout << "controller: policy " << why << " applied" << std::endl;
+    else if (d != PolicyDecision::kDuplicate) log_once(to_string(d), "learning/policy rejected (" + std::string(to_string(d)) + "): " + why);
+    sync_counters();
+  });
+  episode_sub_ = node_.create_subscription<msg::EpisodeStart>("sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+    if (!m.vehicle().empty() && m.vehicle() != node_.ns()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (logic_.on_episode(m)) {
+      if (auto out = logic_.recompute()) publish(*out);
+    }
+    sync_counters();
+  });
+  state_sub_ = node_.create_subscription<msg::VehicleState>("state", dds::QosPreset::reliable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool was_safe = logic_.in_safe_mode();
+    if (auto out = logic_.on_state(m)) {
+      publish(*out);
+      if (was_safe) {
+        std::cout << "controller: state is back, leaving the safe command" << std::endl;
+        diagnostics_.set_status(service::Level::kOk, "tracking");
+      }
+    }
+  });
+}
+
+ControllerNode::~ControllerNode()
+{
+  state_sub_.reset();
+  episode_sub_.reset();
+  policy_sub_.reset();
+  path_sub_.reset();
+}
+
+void ControllerNode::publish(const StepOutput& out)
+{
+  command_pub_->publish(out.command);
+  tracking_pub_->publish(out.tracking);
+  if (out.sample) sample_pub_->publish(*out.sample);
+}
+
+void ControllerNode::log_once(const std::string& kind, const std::string& text)
+{
+  if (logged_.insert(kind).second) std::cerr << "controller: " << text << std::endl;
+}
+
+void ControllerNode::sync_counters()
+{
+  const ControllerCounters& c = logic_.counters();
+  diagnostics_.counter("paths_applied") = c.paths_applied;
+  diagnostics_.counter("rejected_paths") = c.rejected_paths;
+  diagnostics_.counter("policies_applied") = c.policies_applied;
+  diagnostics_.counter("rejected_policies") = c.rejected_policies;
+  diagnostics_.counter("rejected_states") = c.rejected_states;
+  diagnostics_.counter("old_states") = c.old_states;
+  diagnostics_.counter("stale_state") = c.stale_state;
+  diagnostics_.counter("clipped_commands") = c.clipped_commands;
+  diagnostics_.counter("nonfinite_commands") = c.nonfinite_commands;
+  diagnostics_.counter("dropped_intervals") = c.dropped_intervals;
+  diagnostics_.counter("samples") = c.samples;
+  diagnostics_.counter("episodes") = c.episodes;
+  diagnostics_.counter("policy_version") = logic_.policy_version();
+}
+
+void ControllerNode::watchdog(const time::TimePoint& now)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (now.is_valid()) {
+    const bool was_safe = logic_.in_safe_mode();
+    if (auto safe = logic_.safe_command(now.nanoseconds())) {
+      command_pub_->publish(*safe);
+      if (!was_safe) {
+        std::cerr << "controller: state older than " << logic_.params().state_timeout << " s: safe command u_v = " << safe->u_v()
+                  << ", u_w = 0" << std::endl;
+        diagnostics_.set_status(service::Level::kError, "stale state: safe command");
+      }
+    }
+  }
+  sync_counters();
+}
+
+void ControllerNode::run()
+{
+  if (time::SimClock* sim = clock_.sim_clock()) {
+    // Sim time: check once per /clock step, in the /clock callback (no extra thread wake-up per
+    // lockstep step), so the safe command's state_stamp is exactly that step's time.
+    time::SimClock::Subscription sub = sim->on_advance([this](const time::TimePoint& now, const time::TimePoint&) { watchdog(now); });
+    dds::Shutdown::wait();
+    return;
+  }
+  time::Rate rate(clock_.clock(), time::from_seconds(logic_.params().control_period));
+  while (!dds::Shutdown::requested() && rate.sleep()) watchdog(clock_.now());
+}
+
+}  // namespace curvetrack::controller

@@ -1,0 +1,68 @@
+#include "controller/controller_params.hpp"
+
+#include <filesystem>
+
+#include "control/critic_basis.hpp"
+
+namespace curvetrack::controller {
+
+namespace {
+std::string resolve_file(const config::ParameterSet& p, const std::string& key)
+{
+  const std::string& value = p.get_string(key);
+  if (value.empty()) return value;
+  std::filesystem::path file(value);
+  const config::Origin& origin = p.origin(key);
+  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
+    file = std::filesystem::path(origin.file).parent_path() / file;
+  return file.lexically_normal().string();
+}
+}  // namespace
+
+config::Schema ControllerParams::schema()
+{
+  config::Schema s("controller", "Onboard path tracking: learned policy (irl) or a baseline (plos, nlgl, bs).");
+  s.add_string("kind", "irl", "controller law").one_of({"irl", "plos", "nlgl", "bs"});
+  s.add_string("policy_file", "", "irl: policy YAML flown from the start; relative to the params file; empty = LQR initial policy");
+  s.add_string("basis", "trig9", "irl without policy_file: critic basis of the LQR initial policy");
+  s.add_double_list("basis_params", {50.0}, "1", "parameters of that basis (trig9: [L m])");
+  s.add_double_list("q_diag", {1.0, 1.0, 1.0}, "1", "state cost Q diagonal (initial policy, cost rate)").size(3).min(0.0);
+  s.add_double_list("r_diag", {1.0, 1.0}, "1", "input cost R diagonal (initial policy, cost rate)").size(2).greater_than(0.0);
+  s.add_double("sample_interval", 0.1, "s", "IRL interval T").range(0.001, 60.0);
+  s.add_double("sample_spacing", 0.0, "s", "time between IRL sample starts; <= T: back to back").range(0.0, 600.0);
+  s.add_bool("publish_samples", true, "irl: publish learning/samples");
+  s.add_double("control_period", 0.02, "s", "grid of the stale-state watchdog (the sim's dt in lockstep)").range(0.001, 1.0);
+  s.add_double("state_timeout", 0.5, "s", "state older than this (on the service clock) -> safe command").range(0.001, 60.0);
+  s.add_string("heading_source", "heading", "angle of the tracking error: heading (paper) or course (ground velocity)")
+      .one_of({"heading", "course"});
+  s.add_double("max_step_gap", 0.2, "s", "a gap between states longer than this drops the open IRL interval").range(0.001, 60.0);
+  return s;
+}
+
+ControllerParams ControllerParams::from(const config::ParameterSet& p)
+{
+  ControllerParams c;
+  c.kind = p.get_string("kind");
+  c.policy_file = resolve_file(p, "policy_file");
+  c.basis = p.get_string("basis");
+  c.basis_params = p.get_double_list("basis_params");
+  try {
+    control::make_basis(c.basis, c.basis_params);
+  } catch (const std::exception& e) {
+    throw p.error("basis", e.what());
+  }
+  c.q_diag = p.get_double_list("q_diag");
+  c.r_diag = p.get_double_list("r_diag");
+  c.sample_interval = p.get_double("sample_interval");
+  c.sample_spacing = p.get_double("sample_spacing");
+  c.publish_samples = p.get_bool("publish_samples");
+  c.control_period = p.get_double("control_period");
+  c.state_timeout = p.get_double("state_timeout");
+  if (c.state_timeout <= c.control_period) throw p.error("state_timeout", "must be longer than control_period");
+  c.heading_source = p.get_string("heading_source");
+  c.max_step_gap = p.get_double("max_step_gap");
+  if (!c.policy_file.empty() && c.kind != "irl") throw p.error("policy_file", "only the irl kind flies a policy file");
+  return c;
+}
+
+}  // namespace curvetrack::controller

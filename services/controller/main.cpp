@@ -1,0 +1,40 @@
+// curvetrack-controller: parameters and the policy file are checked before any DDS entity exists
+// (exit 2 on bad input); then the node runs until SIGINT/SIGTERM.
+#include "controller/controller_node.hpp"  // first: Eigen before Fast DDS
+
+#include <iostream>
+
+#include "config/command_line.hpp"
+#include "dds/shutdown.hpp"
+#include "service/node_options.hpp"
+
+using namespace curvetrack;
+
+int main(int argc, char** argv)
+{
+  dds::Shutdown::install();
+  auto [args, params] = config::parse_or_exit<controller::ControllerParams>(argc, argv);
+  std::optional<learning::PolicyFile> policy;
+  try {
+    if (!params.policy_file.empty()) policy = learning::load_policy_file(params.policy_file);
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
+    return InputError::kExitCode;
+  }
+  const bool use_sim_time = args.values.get_bool("use_sim_time");
+  try {
+    controller::OnboardController logic(params, policy);
+    dds::Node node(service::node_options(args));
+    controller::ControllerNode service(node, use_sim_time, std::move(logic));
+    std::cout << "controller: " << node.fully_qualified_name() << " kind " << params.kind
+              << (policy ? " policy " + params.policy_file : std::string()) << (use_sim_time ? " (sim time)" : "") << std::endl;
+    service.run();
+  } catch (const InputError& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
+    return InputError::kExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,120 @@
+#include "learner/episode_scheduler.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include "time/time_point.hpp"
+
+namespace curvetrack::learner {
+
+namespace msg = curvetrack_msgs::msg;
+
+EpisodeScheduler::EpisodeScheduler(learning::StartBox starts, double episode_duration, double cut_radius, std::uint64_t seed,
+                                   double reset_retry, std::uint32_t first_episode)
+    : starts_(starts),
+      episode_duration_(episode_duration),
+      cut_radius_(cut_radius),
+      seed_(seed),
+      reset_retry_(reset_retry),
+      next_episode_(std::max<std::uint32_t>(first_episode, 1))
+{
+  starts_.validate();
+}
+
+std::string EpisodeScheduler::set_path(const std::string& vehicle, const msg::Path& m)
+{
+  Vehicle& v = vehicles_[vehicle];
+  if (m.path_id() == v.path_id && v.path) return "";
+  try {
+    std::vector<Eigen::Vector2d> cps;
+    for (const auto& c : m.control_points()) cps.emplace_back(c.x(), c.y());
+    v.path.emplace(std::move(cps), m.closed());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  v.path_id = m.path_id();
+  v.v_d = m.v_d();
+  // One stream of starts per vehicle, reproducible from the seed and the vehicle's name.
+  const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(vehicle) * 0x9E3779B97F4A7C15ull);
+  v.sampler = std::make_unique<learning::StartSampler>(*v.path, starts_, vehicle_seed);
+  v.want_new = true;
+  v.acknowledged = false;
+  return "";
+}
+
+void EpisodeScheduler::on_episode_start(const msg::EpisodeStart& start)
+{
+  auto it = vehicles_.find(start.vehicle());
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  if (start.episode() != v.requested || v.acknowledged) return;
+  v.acknowledged = true;
+  v.start_ns = time::from_idl(start.header().stamp());
+}
+
+std::uint32_t EpisodeScheduler::active_episode(const std::string& vehicle) const
+{
+  auto it = vehicles_.find(vehicle);
+  return it != vehicles_.end() && it->second.acknowledged ? it->second.requested : 0;
+}
+
+bool EpisodeScheduler::on_sample(const std::string& vehicle, const msg::IrlSample& s)
+{
+  auto it = vehicles_.find(vehicle);
+  if (it == vehicles_.end()) return false;
+  Vehicle& v = it->second;
+  if (!v.acknowledged || v.want_new || s.episode() != v.requested) return false;
+  const double elapsed = time::to_seconds(time::from_idl(s.header().stamp()) - v.start_ns);
+  const bool cut = std::abs(s.e_end()[0]) > cut_radius_ || std::abs(s.e_end()[1]) > cut_radius_;
+  if (cut) ++cut_;
+  if (cut || elapsed >= episode_duration_) {
+    v.want_new = true;
+    return true;
+  }
+  return false;
+}
+
+void EpisodeScheduler::restart_starts()
+{
+  for (auto& [name, v] : vehicles_) {
+    if (!v.path) continue;
+    const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(name) * 0x9E3779B97F4A7C15ull);
+    v.sampler = std::make_unique<learning::StartSampler>(*v.path, starts_, vehicle_seed);
+    v.want_new = true;
+  }
+}
+
+std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
+{
+  std::vector<msg::SimCommand> out;
+  for (auto& [name, v] : vehicles_) {
+    if (!v.path) continue;
+    if (v.want_new) {
+      // Open paths: keep the VTP from running off the end during the episode.
+      const learning::TrackingStart start = v.sampler->next(v.path->closed() ? 0.0 : v.v_d * episode_duration_);
+      msg::SimCommand c;
+      c.kind(1);  // RESET_FRENET
+      c.vehicle(name);
+      c.episode(next_episode_++);
+      c.path_id(v.path_id);
+      c.s0(start.s0);
+      c.x_e(start.e0.x());
+      c.y_e(start.e0.y());
+      c.psi_e(start.e0.z());
+      c.airspeed(v.v_d);
+      v.command = c;
+      v.requested = c.episode();
+      v.acknowledged = false;
+      v.want_new = false;
+      v.sent = now;
+      ++started_;
+      out.push_back(c);
+    } else if (!v.acknowledged && now - v.sent >= reset_retry_) {
+      v.sent = now;
+      out.push_back(v.command);
+    }
+  }
+  return out;
+}
+
+}  // namespace curvetrack::learner

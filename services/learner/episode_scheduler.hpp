@@ -1,0 +1,74 @@
+// Training episodes (docs/design/services.md, "Episodes"): per vehicle, a RESET_FRENET to a random
+// initial error in the training box at a random VTP position (seeded, reproducible); the episode
+// runs from the sim's EpisodeStart (t_r) and ends after episode_duration of sim time or when a
+// sample shows |x_e| or |y_e| > cut_radius; then the next one starts. A reset that the sim does
+// not acknowledge within reset_retry (wall time) is sent again.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "curvetrack_msgs/EpisodeStart.h"
+#include "curvetrack_msgs/IrlSample.h"
+#include "curvetrack_msgs/Path.h"
+#include "curvetrack_msgs/SimCommand.h"
+#include "learning/tracking_evaluation.hpp"
+#include "path/path.hpp"
+
+namespace curvetrack::learner {
+
+class EpisodeScheduler {
+ public:
+  using WallTime = std::chrono::steady_clock::time_point;
+
+  EpisodeScheduler(learning::StartBox starts, double episode_duration, double cut_radius, std::uint64_t seed, double reset_retry,
+                   std::uint32_t first_episode = 1);
+
+  // The vehicle's mission; "" if usable, else why not. A new path id restarts its episodes.
+  std::string set_path(const std::string& vehicle, const curvetrack_msgs::msg::Path& path);
+  void on_episode_start(const curvetrack_msgs::msg::EpisodeStart& start);
+  // Called for every sample of the vehicle: true if it ended the current episode.
+  bool on_sample(const std::string& vehicle, const curvetrack_msgs::msg::IrlSample& sample);
+  // Resets to send now (new episodes, or retries of unacknowledged ones).
+  std::vector<curvetrack_msgs::msg::SimCommand> due(WallTime now);
+  // Common random numbers: every vehicle starts its sequence of starts again from the seed, with
+  // a new episode at once (called when a new policy version is published).
+  void restart_starts();
+
+  std::uint32_t next_episode() const { return next_episode_; }
+  std::uint64_t episodes_started() const { return started_; }
+  std::uint64_t episodes_cut() const { return cut_; }
+  // The current episode of a vehicle (0 if none acknowledged).
+  std::uint32_t active_episode(const std::string& vehicle) const;
+
+ private:
+  struct Vehicle {
+    std::uint32_t path_id = 0;
+    std::optional<path::Path> path;
+    double v_d = 0.0;
+    std::unique_ptr<learning::StartSampler> sampler;
+    std::uint32_t requested = 0;  // episode asked for (0: none yet)
+    bool acknowledged = false;
+    bool want_new = true;         // the next due() starts a new episode
+    std::int64_t start_ns = 0;    // t_r of the acknowledged episode
+    WallTime sent{};
+    curvetrack_msgs::msg::SimCommand command;
+  };
+
+  learning::StartBox starts_;
+  double episode_duration_;
+  double cut_radius_;
+  std::uint64_t seed_;
+  std::chrono::duration<double> reset_retry_;
+  std::uint32_t next_episode_;
+  std::map<std::string, Vehicle> vehicles_;
+  std::uint64_t started_ = 0;
+  std::uint64_t cut_ = 0;
+};
+
+}  // namespace curvetrack::learner

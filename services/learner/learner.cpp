@@ -1,0 +1,175 @@
+#include "learner/learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "learning/policy_evaluation.hpp"
+#include "learning/policy_iteration.hpp"
+
+namespace curvetrack::learner {
+
+PolicyLearner::PolicyLearner(LearnerParams params)
+    : params_(std::move(params)),
+      basis_(control::make_basis(params_.basis, params_.basis_params)),
+      batch_(static_cast<std::size_t>(params_.batch_size))
+{
+  cost_.Q = Eigen::Vector3d(params_.q_diag[0], params_.q_diag[1], params_.q_diag[2]).asDiagonal();
+  cost_.r = Eigen::Vector2d(params_.r_diag[0], params_.r_diag[1]);
+}
+
+void PolicyLearner::start(double v_d, const InputBox& box, const std::optional<Checkpoint>& resume,
+                          const std::optional<learning::PolicyFile>& initial)
+{
+  if (started_) return;
+  v_d_ = v_d;
+  box_ = box;
+  if (resume) {
+    if (resume->basis != basis_->name() || resume->weights.size() != basis_->size())
+      throw std::invalid_argument("checkpoint basis " + resume->basis + " (" + std::to_string(resume->weights.size()) +
+                                  " weights) does not match the learner's basis " + basis_->name());
+    W_ = resume->weights;
+    iteration_ = resume->iteration;
+    version_ = resume->version;
+    converged_ = resume->converged;
+    last_delta_ = resume->delta;
+    last_residual_ = resume->residual;
+    delta_history_ = resume->delta_history;
+  } else if (initial) {
+    if (initial->policy.basis->name() != basis_->name() || initial->policy.weights.size() != basis_->size())
+      throw std::invalid_argument("initial policy basis " + initial->policy.basis->name() + " does not match the learner's basis " +
+                                  basis_->name());
+    W_ = initial->policy.weights;
+    version_ = 1;
+  } else {
+    W_ = learning::lqr_initial_weights(*basis_, v_d_, cost_);
+    version_ = 1;
+  }
+  batch_.set_version(version_);
+  started_ = true;
+}
+
+bool PolicyLearner::add_sample(const curvetrack_msgs::msg::IrlSample& m)
+{
+  ++received_;
+  auto drop = [this] {
+    ++dropped_;
+    return false;
+  };
+  if (!started_ || done()) return drop();
+  learning::IrlSample s;
+  s.policy_version = m.policy_version();
+  for (int i = 0; i < 3; ++i) {
+    s.e_start[i] = m.e_start()[i];
+    s.e_end[i] = m.e_end()[i];
+  }
+  s.rho = m.rho();
+  s.interval = m.interval();
+  if (!(s.interval > 0.0)) return drop();
+  const double cut = params_.cut_radius;  // the compact set of the paper: data outside is cut off
+  if (std::abs(s.e_start.x()) > cut || std::abs(s.e_start.y()) > cut || std::abs(s.e_end.x()) > cut || std::abs(s.e_end.y()) > cut)
+    return drop();
+  if (!batch_.add(s)) return drop();
+  return true;
+}
+
+UpdateOutcome PolicyLearner::update()
+{
+  UpdateOutcome out;
+  const std::vector<learning::IrlSample> batch = batch_.take();
+  out.samples = batch.size();
+  learning::EvaluationResult r = params_.rule == learning::UpdateRule::gradient
+                                     ? learning::evaluate_gradient(*basis_, W_, batch, params_.gradient)
+                                     : learning::evaluate_least_squares(*basis_, W_, batch, params_.least_squares);
+  out.condition = r.condition;
+  out.residual = r.relative_residual;
+  last_condition_ = r.condition;
+  last_batch_ = batch.size();
+  bool finite = r.accepted && r.weights.size() == W_.size() && r.weights.allFinite();
+  if (!finite) {
+    out.accepted = false;
+    out.reason = r.accepted ? "non-finite weights" : r.reason;
+    if (++refused_in_row_ >= params_.max_refused) failed_ = true;
+    batch_.set_version(version_);  // collect a fresh batch of the same policy
+    return out;
+  }
+  refused_in_row_ = 0;
+  out.accepted = true;
+  out.delta = (r.weights - W_).norm();
+  converged_ = params_.relative_tolerance ? out.delta < params_.tolerance * std::max(r.weights.norm(), 1e-300)
+                                          : learning::weights_converged(W_, r.weights, params_.tolerance);
+  W_ = r.weights;
+  ++iteration_;
+  ++version_;
+  last_delta_ = out.delta;
+  last_residual_ = r.relative_residual;
+  delta_history_.push_back(out.delta);
+  batch_.set_version(version_);
+  return out;
+}
+
+curvetrack_msgs::msg::Policy PolicyLearner::policy_message() const
+{
+  curvetrack_msgs::msg::Policy p;
+  p.version(version_);
+  p.basis(basis_->name());
+  p.basis_params(basis_->params());
+  p.weights(std::vector<double>(W_.data(), W_.data() + W_.size()));
+  std::array<double, 9> q{};
+  for (int i = 0; i < 9; ++i) q[i] = cost_.Q(i / 3, i % 3);
+  p.q(q);
+  p.r(std::array<double, 4>{cost_.r[0], 0.0, 0.0, cost_.r[1]});
+  p.iteration(static_cast<std::uint32_t>(iteration_));
+  p.residual(last_residual_);
+  p.converged(converged_);
+  return p;
+}
+
+Checkpoint PolicyLearner::checkpoint(std::uint32_t next_episode) const
+{
+  Checkpoint c;
+  c.iteration = iteration_;
+  c.version = version_;
+  c.basis = basis_->name();
+  c.basis_params = basis_->params();
+  c.weights = W_;
+  c.converged = converged_;
+  c.delta = last_delta_;
+  c.residual = last_residual_;
+  c.next_episode = next_episode;
+  c.v_d = v_d_;
+  c.box = box_;
+  c.delta_history = delta_history_;
+  return c;
+}
+
+learning::PolicyFile PolicyLearner::policy_file() const
+{
+  learning::PolicyFile f;
+  f.policy.basis = basis_;
+  f.policy.weights = W_;
+  f.policy.cost = cost_;
+  f.policy.box = box_;
+  f.v_d = v_d_;
+  f.iteration = iteration_;
+  f.converged = converged_;
+  f.residual = last_residual_;
+  return f;
+}
+
+curvetrack_msgs::msg::LearnerStatus PolicyLearner::status(const std::string& phase, double eta) const
+{
+  curvetrack_msgs::msg::LearnerStatus s;
+  s.phase(phase);
+  s.iteration(static_cast<std::uint32_t>(iteration_));
+  s.policy_version(version_);
+  s.delta_w(last_delta_);
+  s.batch_size(static_cast<std::uint32_t>(last_batch_));
+  s.samples_received(received_);
+  s.samples_dropped(dropped_);
+  s.condition_number(params_.rule == learning::UpdateRule::least_squares ? last_condition_ : 0.0);
+  s.eta(eta);
+  return s;
+}
+
+}  // namespace curvetrack::learner

@@ -1,0 +1,193 @@
+#include "learner/learner_node.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "dds/shutdown.hpp"
+
+namespace curvetrack::learner {
+
+namespace msg = curvetrack_msgs::msg;
+
+LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Checkpoint> resume, std::optional<learning::PolicyFile> initial)
+    : node_(node),
+      params_(params),
+      resume_(std::move(resume)),
+      initial_(std::move(initial)),
+      learner_(params),
+      scheduler_(params.starts, params.episode_duration, params.cut_radius, params.seed, params.reset_retry,
+                 resume_ ? resume_->next_episode : 1),
+      diagnostics_(node, "learner")
+{
+  status_pub_ = node_.create_publisher<msg::LearnerStatus>("/learner/status", dds::QosPreset::reliable(10));
+  for (const std::string& v : params_.vehicles) {
+    VehicleIo& io = io_[v];
+    io.policy_pub = node_.create_publisher<msg::Policy>(v + "/learning/policy", dds::QosPreset::latched());
+    io.command_pub = node_.create_publisher<msg::SimCommand>(v + "/sim/command", dds::QosPreset::reliable(10));
+    io.path_sub = node_.create_subscription<msg::Path>(v + "/mission/path", dds::QosPreset::latched(), [this, v](const msg::Path& m, const dds::MessageInfo&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const std::string why = scheduler_.set_path(v, m);
+      if (!why.empty()) {
+        std::cerr << "learner: " << v << "/mission/path refused: " << why << std::endl;
+        diagnostics_.increment("rejected_paths");
+        return;
+      }
+      if (!first_path_) first_path_ = m;
+      wake_.notify_all();
+    });
+    io.episode_sub = node_.create_subscription<msg::EpisodeStart>(v + "/sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      scheduler_.on_episode_start(m);
+    });
+    io.sample_sub = node_.create_subscription<msg::IrlSample>(v + "/learning/samples", dds::QosPreset::samples(), [this, v](const msg::IrlSample& m, const dds::MessageInfo&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      samples_.emplace_back(v, m);
+      wake_.notify_all();
+    });
+  }
+}
+
+LearnerNode::~LearnerNode()
+{
+  for (auto& [name, io] : io_) {
+    io.sample_sub.reset();
+    io.episode_sub.reset();
+    io.path_sub.reset();
+  }
+}
+
+void LearnerNode::publish_policy()
+{
+  const msg::Policy p = learner_.policy_message();
+  for (auto& [name, io] : io_) io.policy_pub->publish(p);
+}
+
+double LearnerNode::eta() const
+{
+  const int done_here = learner_.iteration() - iteration_at_start_;
+  if (done_here <= 0) return -1.0;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
+  return elapsed / done_here * std::max(0, params_.max_iterations - learner_.iteration());
+}
+
+void LearnerNode::publish_status(const std::string& phase)
+{
+  status_pub_->publish(learner_.status(phase, eta()));
+  diagnostics_.counter("samples_received") = static_cast<int64_t>(learner_.samples_received());
+  diagnostics_.counter("samples_dropped") = static_cast<int64_t>(learner_.samples_dropped());
+  diagnostics_.counter("iteration") = learner_.iteration();
+  diagnostics_.counter("policy_version") = learner_.version();
+  diagnostics_.counter("refused_batches") = static_cast<int64_t>(refused_batches_);
+  diagnostics_.counter("episodes") = static_cast<int64_t>(scheduler_.episodes_started());
+  diagnostics_.counter("episodes_cut") = static_cast<int64_t>(scheduler_.episodes_cut());
+}
+
+void LearnerNode::write_checkpoint()
+{
+  if (params_.checkpoint_file.empty()) return;
+  try {
+    save_checkpoint(learner_.checkpoint(scheduler_.next_episode()), params_.checkpoint_file);
+  } catch (const std::exception& e) {
+    std::cerr << "learner: checkpoint failed: " << e.what() << std::endl;
+    diagnostics_.increment("checkpoint_failures");
+  }
+}
+
+int LearnerNode::run()
+{
+  started_at_ = std::chrono::steady_clock::now();
+  auto last_status = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+  std::string phase = "waiting";
+  int exit_code = 0;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!dds::Shutdown::requested()) {
+    wake_.wait_for(lock, std::chrono::milliseconds(20));
+    if (dds::Shutdown::requested()) break;
+    if (!learner_.started()) {
+      if (!first_path_) continue;
+      const InputBox box{first_path_->box().v_min(), first_path_->box().v_max(), first_path_->box().w_max()};
+      try {
+        learner_.start(first_path_->v_d(), box, resume_, initial_);
+      } catch (const std::exception& e) {
+        std::cerr << "learner: error: " << e.what() << std::endl;
+        return 2;
+      }
+      iteration_at_start_ = learner_.iteration();
+      started_at_ = std::chrono::steady_clock::now();
+      std::cout << "learner: " << (resume_ ? "resumed from " + params_.checkpoint_file + " at" : std::string("starting at"))
+                << " iteration " << learner_.iteration() << ", policy version " << learner_.version() << " (" << learner_.basis().name()
+                << ", rule " << learning::to_string(params_.rule) << ", batch " << params_.batch_size << ")" << std::endl;
+      write_checkpoint();
+      publish_policy();
+      phase = "collecting";
+    }
+    // Samples: the episode bookkeeping sees every one; the learner keeps the on-policy ones.
+    while (!samples_.empty()) {
+      auto [vehicle, sample] = samples_.front();
+      samples_.pop_front();
+      if (params_.training) scheduler_.on_sample(vehicle, sample);
+      learner_.add_sample(sample);
+    }
+    while (learner_.batch_ready()) {
+      phase = "updating";
+      const UpdateOutcome o = learner_.update();
+      if (!o.accepted) {
+        ++refused_batches_;
+        std::cerr << "learner: batch refused (" << o.reason << "), condition " << o.condition << std::endl;
+        continue;
+      }
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "learner: iteration %d version %u ||dW|| = %.6g samples %zu (total %llu) condition %.3g residual %.3g ETA %.1f s",
+                    learner_.iteration(), learner_.version(), o.delta, o.samples, static_cast<unsigned long long>(learner_.samples_received()),
+                    o.condition, o.residual, eta());
+      // Checkpoint before publishing: a restarted learner never republishes a version older than
+      // one a controller already flies (it would reject it and every later sample would be dropped).
+      write_checkpoint();
+      publish_policy();
+      if (params_.training && params_.fixed_starts) scheduler_.restart_starts();
+      std::cout << line << std::endl;
+      publish_status(phase);
+      phase = "collecting";
+    }
+    if (learner_.done()) {
+      phase = learner_.converged() ? "converged" : "stopped";
+      if (learner_.failed()) exit_code = 1;
+      if (params_.exit_when_done) break;
+    }
+    if (params_.training && !learner_.done()) {
+      for (const msg::SimCommand& c : scheduler_.due(std::chrono::steady_clock::now())) {
+        auto it = io_.find(c.vehicle());
+        if (it != io_.end()) it->second.command_pub->publish(c);
+      }
+    }
+    if (std::chrono::steady_clock::now() - last_status >= std::chrono::seconds(1)) {
+      publish_status(phase);
+      last_status = std::chrono::steady_clock::now();
+    }
+  }
+  if (learner_.started()) {
+    publish_status(phase == "waiting" || phase == "collecting" || phase == "updating" ? "stopped" : phase);
+    if (!params_.output_policy.empty() && (learner_.done() || learner_.iteration() > 0)) {
+      try {
+        std::ostringstream comment;
+        comment << "curvetrack-learner: " << learning::to_string(params_.rule) << ", " << learner_.iteration() << " iterations, "
+                << (learner_.converged() ? "converged" : "not converged");
+        learning::save_policy_file(learner_.policy_file(), params_.output_policy, comment.str());
+        std::cout << "learner: wrote " << params_.output_policy << std::endl;
+      } catch (const std::exception& e) {
+        std::cerr << "learner: cannot write the policy: " << e.what() << std::endl;
+        exit_code = 1;
+      }
+    }
+    std::cout << "learner: done: " << phase << " at iteration " << learner_.iteration() << ", version " << learner_.version() << std::endl;
+  }
+  // Let reliable readers get the last status and policy before the participant goes.
+  lock.unlock();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  return exit_code;
+}
+
+}  // namespace curvetrack::learner

@@ -1,0 +1,71 @@
+// The learner's DDS wiring. Callbacks only queue; one loop thread evaluates, publishes, checkpoints.
+//   per vehicle NS in `vehicles`: in NS/learning/samples, NS/mission/path, NS/sim/episode;
+//                                 out NS/learning/policy (latched, the one shared policy), NS/sim/command
+//   /learner/status (progress), diagnostics
+#pragma once
+
+// Eigen before Fast DDS headers (their macros break Eigen's 2-vector constructor otherwise).
+#include "learner/learner.hpp"
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "curvetrack_msgs/EpisodeStart.h"
+#include "curvetrack_msgs/IrlSample.h"
+#include "curvetrack_msgs/LearnerStatus.h"
+#include "curvetrack_msgs/Path.h"
+#include "curvetrack_msgs/Policy.h"
+#include "curvetrack_msgs/SimCommand.h"
+#include "dds/node.hpp"
+#include "learner/episode_scheduler.hpp"
+#include "service/diagnostics.hpp"
+
+namespace curvetrack::learner {
+
+class LearnerNode {
+ public:
+  LearnerNode(dds::Node& node, LearnerParams params, std::optional<Checkpoint> resume, std::optional<learning::PolicyFile> initial);
+  ~LearnerNode();
+  // Until shutdown, or until done when exit_when_done. Returns the process exit code.
+  int run();
+
+ private:
+  struct VehicleIo {
+    std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::Policy>> policy_pub;
+    std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::SimCommand>> command_pub;
+    std::unique_ptr<dds::Subscription<curvetrack_msgs::msg::IrlSample>> sample_sub;
+    std::unique_ptr<dds::Subscription<curvetrack_msgs::msg::Path>> path_sub;
+    std::unique_ptr<dds::Subscription<curvetrack_msgs::msg::EpisodeStart>> episode_sub;
+  };
+  void publish_policy();
+  void publish_status(const std::string& phase);
+  void write_checkpoint();
+  double eta() const;
+
+  dds::Node& node_;
+  LearnerParams params_;
+  std::optional<Checkpoint> resume_;
+  std::optional<learning::PolicyFile> initial_;
+  PolicyLearner learner_;
+  EpisodeScheduler scheduler_;
+  service::Diagnostics diagnostics_;
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::pair<std::string, curvetrack_msgs::msg::IrlSample>> samples_;
+  std::optional<curvetrack_msgs::msg::Path> first_path_;
+
+  std::map<std::string, VehicleIo> io_;
+  std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::LearnerStatus>> status_pub_;
+  std::chrono::steady_clock::time_point started_at_;
+  int iteration_at_start_ = 0;
+  std::uint64_t refused_batches_ = 0;
+};
+
+}  // namespace curvetrack::learner

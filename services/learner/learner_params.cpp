@@ -1,0 +1,111 @@
+#include "learner/learner_params.hpp"
+
+#include <filesystem>
+
+#include "control/critic_basis.hpp"
+#include "names/names.hpp"
+
+namespace curvetrack::learner {
+
+namespace {
+std::string resolve_file(const config::ParameterSet& p, const std::string& key)
+{
+  const std::string& value = p.get_string(key);
+  if (value.empty()) return value;
+  std::filesystem::path file(value);
+  const config::Origin& origin = p.origin(key);
+  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
+    file = std::filesystem::path(origin.file).parent_path() / file;
+  return file.lexically_normal().string();
+}
+}  // namespace
+
+config::Schema LearnerParams::schema()
+{
+  config::Schema s("learner", "Ground-station IRL policy iteration: samples in, one shared policy out.");
+  s.add_string_list("vehicles", {"/uav1"}, "vehicle namespaces to learn from (one shared policy)").min_size(1);
+  s.add_string("basis", "trig9", "critic basis (control::make_basis)");
+  s.add_double_list("basis_params", {50.0}, "1", "basis parameters (trig9: [L m])");
+  s.add_string("initial_policy_file", "", "initial policy YAML; empty = LQR initial policy; relative to the params file");
+  s.add_string("rule", "least_squares", "policy evaluation rule").one_of({"least_squares", "gradient"});
+  s.add_double("alpha", 0.1, "1", "gradient rule (44): learning rate").greater_than(0.0);
+  s.add_int("passes", 1, "1", "gradient rule: applications of (44) per batch").range(1, 1000);
+  s.add_double("max_condition", 1e6, "1", "least squares: refuse a batch above this condition number").greater_than(1.0);
+  s.add_double("min_samples_per_weight", 2.0, "1", "least squares: refuse a batch with fewer samples per weight").min(1.0);
+  s.add_double("ridge", 0.0, "1", "least squares: Tikhonov pull towards the previous weights").min(0.0);
+  s.add_int("batch_size", 200, "1", "samples N per policy evaluation").range(1, 1000000);
+  s.add_int("max_iterations", 30, "1", "policy iterations before stopping").range(1, 100000);
+  s.add_double("tolerance", 1e-3, "1", "converged when ||W(k+1) - W(k)|| < tolerance").greater_than(0.0);
+  s.add_bool("relative_tolerance", false, "converged on ||dW|| / ||W(k+1)|| < tolerance (scale-free)");
+  s.add_bool("fixed_starts", false, "training: every policy version flies the same sequence of starts (common random numbers)");
+  s.add_int("max_refused", 3, "1", "consecutive refused batches before giving up").range(1, 1000);
+  s.add_double_list("q_diag", {1.0, 1.0, 1.0}, "1", "state cost Q diagonal").size(3).min(0.0);
+  s.add_double_list("r_diag", {1.0, 1.0}, "1", "input cost R diagonal").size(2).greater_than(0.0);
+  s.add_string("output_policy", "", "final policy YAML; relative to the params file; empty = not written");
+  s.add_string("checkpoint_file", "", "checkpoint written atomically every iteration; empty = none");
+  s.add_bool("resume", true, "start from checkpoint_file when it exists");
+  s.add_bool("training", false, "orchestrate episodes: sim/command resets with random initial errors");
+  s.add_double("episode_duration", 20.0, "s", "training: episode length in sim time").greater_than(0.0);
+  s.add_double("cut_radius", 300.0, "m", "episode ends (and samples are cut) beyond |x_e| or |y_e|").greater_than(0.0);
+  s.add_double("starts.x_e", 50.0, "m", "training: initial |x_e| <= this").min(0.0);
+  s.add_double("starts.y_e", 50.0, "m", "training: initial |y_e| <= this").min(0.0);
+  s.add_double("starts.psi_e", 3.141592653589793, "rad", "training: initial |psi_e| <= this").range(0.0, 3.141592653589793);
+  s.add_int("seed", 1, "1", "training: seed of the initial errors").min(0);
+  s.add_double("reset_retry", 2.0, "s", "training: resend a reset not acknowledged within this wall time").greater_than(0.0);
+  s.add_bool("exit_when_done", true, "exit once converged or at max_iterations (ends an experiment phase)");
+  return s;
+}
+
+LearnerParams LearnerParams::from(const config::ParameterSet& p)
+{
+  LearnerParams l;
+  l.vehicles.clear();
+  for (const std::string& v : p.get_string_list("vehicles")) {
+    try {
+      l.vehicles.push_back(names::normalize_namespace(v));
+    } catch (const std::exception& e) {
+      throw p.error("vehicles", e.what());
+    }
+  }
+  l.basis = p.get_string("basis");
+  l.basis_params = p.get_double_list("basis_params");
+  try {
+    control::make_basis(l.basis, l.basis_params);
+  } catch (const std::exception& e) {
+    throw p.error("basis", e.what());
+  }
+  l.initial_policy_file = resolve_file(p, "initial_policy_file");
+  l.rule = learning::parse_update_rule(p.get_string("rule"));
+  l.gradient.alpha = p.get_double("alpha");
+  l.gradient.passes = static_cast<int>(p.get_int("passes"));
+  l.least_squares.max_condition = p.get_double("max_condition");
+  l.least_squares.min_samples_per_weight = p.get_double("min_samples_per_weight");
+  l.least_squares.ridge = p.get_double("ridge");
+  l.batch_size = static_cast<int>(p.get_int("batch_size"));
+  const int basis_size = control::make_basis(l.basis, l.basis_params)->size();
+  if (l.rule == learning::UpdateRule::least_squares && l.batch_size < l.least_squares.min_samples_per_weight * basis_size)
+    throw p.error("batch_size", "least squares needs at least min_samples_per_weight x basis size = " +
+                                    std::to_string(static_cast<int>(l.least_squares.min_samples_per_weight * basis_size)) + " samples");
+  l.max_iterations = static_cast<int>(p.get_int("max_iterations"));
+  l.tolerance = p.get_double("tolerance");
+  l.relative_tolerance = p.get_bool("relative_tolerance");
+  l.fixed_starts = p.get_bool("fixed_starts");
+  l.max_refused = static_cast<int>(p.get_int("max_refused"));
+  l.q_diag = p.get_double_list("q_diag");
+  l.r_diag = p.get_double_list("r_diag");
+  l.output_policy = resolve_file(p, "output_policy");
+  l.checkpoint_file = resolve_file(p, "checkpoint_file");
+  l.resume = p.get_bool("resume");
+  l.training = p.get_bool("training");
+  l.episode_duration = p.get_double("episode_duration");
+  l.cut_radius = p.get_double("cut_radius");
+  l.starts.x_e = p.get_double("starts.x_e");
+  l.starts.y_e = p.get_double("starts.y_e");
+  l.starts.psi_e = p.get_double("starts.psi_e");
+  l.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  l.reset_retry = p.get_double("reset_retry");
+  l.exit_when_done = p.get_bool("exit_when_done");
+  return l;
+}
+
+}  // namespace curvetrack::learner

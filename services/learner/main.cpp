@@ -1,0 +1,37 @@
+// curvetrack-learner: parameters, the checkpoint and the initial policy are checked before any
+// DDS entity exists (exit 2 on bad input).
+#include "learner/learner_node.hpp"  // first: Eigen before Fast DDS
+
+#include <iostream>
+
+#include "config/command_line.hpp"
+#include "dds/shutdown.hpp"
+#include "service/node_options.hpp"
+
+using namespace curvetrack;
+
+int main(int argc, char** argv)
+{
+  dds::Shutdown::install();
+  auto [args, params] = config::parse_or_exit<learner::LearnerParams>(argc, argv);
+  std::optional<learner::Checkpoint> resume;
+  std::optional<learning::PolicyFile> initial;
+  try {
+    if (params.resume && !params.checkpoint_file.empty()) resume = learner::load_checkpoint(params.checkpoint_file);
+    if (!params.initial_policy_file.empty()) initial = learning::load_policy_file(params.initial_policy_file);
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
+    return InputError::kExitCode;
+  }
+  try {
+    dds::Node node(service::node_options(args));
+    learner::LearnerNode service(node, params, resume, initial);
+    return service.run();
+  } catch (const InputError& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
+    return InputError::kExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
+    return 1;
+  }
+}

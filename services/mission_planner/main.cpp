@@ -1,0 +1,43 @@
+// curvetrack-planner: validates the mission before any DDS entity exists (exit 2 on bad input),
+// then publishes it latched; SIGHUP re-reads the path file, mission/request brings a new one.
+#include "mission_planner/mission_planner_node.hpp"  // first: Eigen before Fast DDS
+
+#include <atomic>
+#include <iostream>
+
+#include "config/command_line.hpp"
+#include "dds/shutdown.hpp"
+#include "service/node_options.hpp"
+
+using namespace curvetrack;
+
+int main(int argc, char** argv)
+{
+  dds::Shutdown::install();
+  auto [args, params] = config::parse_or_exit<mission_planner::MissionPlannerParams>(argc, argv);
+  mission_planner::MissionPlanner planner(params.box, params.v_d);
+  const mission_planner::Outcome first = planner.load_file(params.path_file);
+  if (!first.accepted) {
+    std::cerr << argv[0] << ": error: " << first.error << std::endl;
+    return InputError::kExitCode;
+  }
+  try {
+    dds::Node node(service::node_options(args));
+    mission_planner::MissionPlannerNode service(node, params, std::move(planner));
+    // The hangup handler outlives `service`: it reaches it only through this pointer.
+    static std::atomic<mission_planner::MissionPlannerNode*> live{nullptr};
+    live = &service;
+    dds::Shutdown::on_hangup([] {
+      if (auto* s = live.load()) s->reload_file();
+    });
+    service.run();
+    live = nullptr;
+  } catch (const InputError& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
+    return InputError::kExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

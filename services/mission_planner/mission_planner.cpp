@@ -1,0 +1,103 @@
+#include "mission_planner/mission_planner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "path/feasibility.hpp"
+#include "path/geodesy.hpp"
+#include "path/path_file.hpp"
+
+namespace curvetrack::mission_planner {
+
+MissionPlanner::MissionPlanner(InputBox box, double default_v_d) : box_(box), default_v_d_(default_v_d)
+{
+  if (const std::string why = box_.validation_error(); !why.empty()) throw std::invalid_argument("planner: " + why);
+  if (!(default_v_d_ >= 0.0) || !std::isfinite(default_v_d_)) throw std::invalid_argument("planner: v_d must be >= 0");
+}
+
+Outcome MissionPlanner::refuse(std::string why)
+{
+  ++refused_;
+  return Outcome{false, std::move(why)};
+}
+
+Outcome MissionPlanner::accept(path::Path path, double v_d, const InputBox& box, double lat, double lon, std::string source)
+{
+  Mission m{next_id_++, std::move(path), v_d, box, lat, lon, std::move(source)};
+  current_ = std::move(m);
+  ++accepted_;
+  return Outcome{true, ""};
+}
+
+Outcome MissionPlanner::load_file(const std::string& file)
+{
+  try {
+    path::PathFile pf = path::load_path_file(file);
+    if (default_v_d_ > 0.0) pf.v_d = default_v_d_;
+    path::validate_for_box(pf, box_);  // InputError naming the file, key and arc length s
+    return accept(pf.path, pf.v_d, box_, pf.origin_lat_deg, pf.origin_lon_deg, file);
+  } catch (const std::exception& e) {  // InputError or std::invalid_argument: both are bad input
+    return refuse(e.what());
+  }
+}
+
+Outcome MissionPlanner::request(const curvetrack_msgs::msg::MissionRequest& r)
+{
+  const std::string where = "mission/request: ";
+  InputBox box{r.box().v_min(), r.box().v_max(), r.box().w_max()};
+  if (const std::string why = box.validation_error(); !why.empty()) return refuse(where + "box: " + why);
+  if (r.frame() != "enu" && r.frame() != "wgs84") return refuse(where + "frame: unknown frame '" + r.frame() + "' (expected enu or wgs84)");
+  try {
+    std::vector<Eigen::Vector2d> waypoints;
+    double lat0 = 0.0, lon0 = 0.0;
+    if (r.frame() == "wgs84") {
+      if (r.waypoints().empty()) return refuse(where + "waypoints: empty");
+      lat0 = r.waypoints()[0].x();
+      lon0 = r.waypoints()[0].y();
+      const path::LocalEnu enu(lat0, lon0);
+      for (const auto& w : r.waypoints()) waypoints.push_back(enu.to_east_north(w.x(), w.y()));
+    } else {
+      for (const auto& w : r.waypoints()) waypoints.emplace_back(w.x(), w.y());
+    }
+    path::Path p(waypoints, r.closed());
+    const double v_d = r.v_d() > 0.0 ? r.v_d() : default_v_d_;
+    if (!(v_d > 0.0)) return refuse(where + "v_d: must be > 0 (got " + std::to_string(r.v_d()) + ")");
+    path::validate_for_box(p, v_d, box);  // names the arc length s of a violation
+    return accept(std::move(p), v_d, box, lat0, lon0, "mission/request");
+  } catch (const std::exception& e) {
+    return refuse(where + e.what());
+  }
+}
+
+curvetrack_msgs::msg::Path to_path_message(const Mission& m, double sample_spacing)
+{
+  curvetrack_msgs::msg::Path msg;
+  msg.header().frame_id("enu");
+  msg.path_id(m.path_id);
+  msg.closed(m.path.closed());
+  msg.v_d(m.v_d);
+  msg.length(m.path.length());
+  msg.origin_lat(m.origin_lat_deg);
+  msg.origin_lon(m.origin_lon_deg);
+  msg.box().v_min(m.box.v_min);
+  msg.box().v_max(m.box.v_max);
+  msg.box().w_max(m.box.w_max);
+  for (const Eigen::Vector2d& c : m.path.control_points()) {
+    curvetrack_msgs::msg::Point2 p;
+    p.x(c.x());
+    p.y(c.y());
+    msg.control_points().push_back(p);
+  }
+  for (const path::PathPoint& q : m.path.sample(sample_spacing)) {
+    curvetrack_msgs::msg::PathSample s;
+    s.s(q.s);
+    s.x(q.x);
+    s.y(q.y);
+    s.psi(q.psi);
+    s.kappa(q.kappa);
+    msg.samples().push_back(s);
+  }
+  return msg;
+}
+
+}  // namespace curvetrack::mission_planner

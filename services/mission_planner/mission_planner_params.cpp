@@ -1,0 +1,44 @@
+#include "mission_planner/mission_planner_params.hpp"
+
+#include <filesystem>
+
+namespace curvetrack::mission_planner {
+
+std::string resolve_file_parameter(const config::ParameterSet& p, const std::string& key)
+{
+  const std::string& value = p.get_string(key);
+  if (value.empty()) return value;
+  std::filesystem::path file(value);
+  const config::Origin& origin = p.origin(key);
+  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
+    file = std::filesystem::path(origin.file).parent_path() / file;
+  return file.lexically_normal().string();
+}
+
+config::Schema MissionPlannerParams::schema()
+{
+  config::Schema s("planner", "Validates a mission (path file + input box) and publishes mission/path latched.");
+  s.add_string("path_file", "", "path file (deploy/paths/*.yaml); relative to the params file that sets it");
+  s.add_double("v_d", 0.0, "m/s", "VTP speed; 0 = the path file's v_d").min(0.0);
+  s.add_double("box.v_min", 14.0, "m/s", "lowest airspeed command").greater_than(0.0);
+  s.add_double("box.v_max", 24.0, "m/s", "highest airspeed command").greater_than(0.0);
+  s.add_double("box.w_max", 0.6, "rad/s", "heading-rate command limit |u_w| <= w_max").greater_than(0.0);
+  s.add_double("sample_spacing", 5.0, "m", "arc length between the path samples published for tools").range(0.1, 1000.0);
+  return s;
+}
+
+MissionPlannerParams MissionPlannerParams::from(const config::ParameterSet& p)
+{
+  MissionPlannerParams out;
+  out.path_file = resolve_file_parameter(p, "path_file");
+  if (out.path_file.empty()) throw p.error("path_file", "a path file is required (-p path_file:=deploy/paths/training.yaml)");
+  out.v_d = p.get_double("v_d");
+  out.box.v_min = p.get_double("box.v_min");
+  out.box.v_max = p.get_double("box.v_max");
+  out.box.w_max = p.get_double("box.w_max");
+  if (const std::string why = out.box.validation_error(); !why.empty()) throw p.error("box.v_max", why);
+  out.sample_spacing = p.get_double("sample_spacing");
+  return out;
+}
+
+}  // namespace curvetrack::mission_planner

@@ -1,0 +1,26 @@
+// Parameters of curvetrack-planner.
+#pragma once
+
+#include <string>
+
+#include "config/parameter_set.hpp"
+#include "config/schema.hpp"
+#include "core/input_box.hpp"
+
+namespace curvetrack::mission_planner {
+
+// Resolves a file parameter: relative paths are taken relative to the params file that set them
+// (so launch files stay relocatable), else to the working directory.
+std::string resolve_file_parameter(const config::ParameterSet& p, const std::string& key);
+
+struct MissionPlannerParams {
+  std::string path_file;       // a path file (deploy/paths/*.yaml), resolved
+  double v_d = 0.0;            // VTP speed; 0: the path file's v_d
+  InputBox box;                // the vehicle's input constraints
+  double sample_spacing = 5.0; // arc length between published samples [m]
+
+  static config::Schema schema();
+  static MissionPlannerParams from(const config::ParameterSet& p);
+};
+
+}  // namespace curvetrack::mission_planner

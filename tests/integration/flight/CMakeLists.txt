@@ -1,0 +1,12 @@
+# Multi-process tests of the flight services (planner, controller, learner, launcher) with the
+# sim and estimator, over Fast DDS in lockstep. A test whose executables are not built is skipped.
+curvetrack_add_gtest(test_integration_flight
+  SOURCES test_flight.cpp test_launch.cpp
+  DEPS curvetrack_dds curvetrack_time curvetrack_test_process
+  LABELS integration
+  TIMEOUT 120)
+foreach(dep curvetrack-planner curvetrack-controller curvetrack-learner)
+  if(TARGET ${dep})
+    add_dependencies(test_integration_flight ${dep})
+  endif()
+endforeach()

@@ -1,0 +1,297 @@
+// Issue 5 tests 1-5: planner, sim, estimator, controller and learner as real processes over Fast
+// DDS, in lockstep (fast and deterministic). The test process is one more DDS peer (Observer).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "curvetrack_msgs/Policy.h"
+#include "flight_observer.hpp"
+
+using curvetrack::test::bin;
+using curvetrack::test::ChildProcess;
+using namespace std::chrono_literals;
+using flight_test::Observer;
+
+namespace {
+
+const std::string kSource = CURVETRACK_SOURCE_DIR;
+const std::string kTrainingPath = kSource + "/deploy/paths/training.yaml";
+const std::string kPolicy = kSource + "/deploy/policies/default.yaml";
+
+bool have(const std::vector<std::string>& names, std::string* missing)
+{
+  for (const auto& n : names)
+    if (::access(bin(n).c_str(), X_OK) != 0) {
+      *missing = n;
+      return false;
+    }
+  return true;
+}
+
+#define REQUIRE_EXECUTABLES(...)                                                    \
+  do {                                                                              \
+    std::string missing;                                                            \
+    if (!have({__VA_ARGS__}, &missing)) GTEST_SKIP() << missing << " is not built"; \
+  } while (0)
+
+std::unique_ptr<ChildProcess> start(const std::string& name, std::vector<std::string> args)
+{
+  args.insert(args.begin(), bin(name));
+  return std::make_unique<ChildProcess>(std::move(args));
+}
+
+std::unique_ptr<ChildProcess> planner(std::vector<std::string> extra = {})
+{
+  std::vector<std::string> args{"--ns", "/uav1", "-p", "path_file:=" + kTrainingPath};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return start("curvetrack-planner", args);
+}
+
+std::unique_ptr<ChildProcess> controller(std::vector<std::string> extra = {})
+{
+  std::vector<std::string> args{"--ns", "/uav1", "-p", "use_sim_time:=true"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return start("curvetrack-controller", args);
+}
+
+// Kinematic lockstep sim publishing the state itself (training set-up, no estimator).
+std::unique_ptr<ChildProcess> kinematic_sim(double duration, std::vector<std::string> extra = {})
+{
+  std::vector<std::string> args{"--ns", "/uav1", "-p", "mode:=lockstep", "-p", "model:=kinematic", "-p", "publish_state:=true",
+                                "-p", "publish_sensors:=false", "-p", "duration:=" + std::to_string(duration)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return start("curvetrack-sim", args);
+}
+
+void stop(std::unique_ptr<ChildProcess>& p)
+{
+  if (p && p->running()) {
+    p->signal(SIGTERM);
+    p->wait_for_exit(10s);
+  }
+}
+
+}  // namespace
+
+// 1. Planner + sim (fixed_wing, no wind) + estimator + controller flying the default trained policy.
+TEST(Flight, FixedWingWithEstimatorTracksTheTrainingPath)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-estimator");
+  Observer obs;
+  auto plan = planner();
+  auto ctrl = controller({"-p", "kind:=irl", "-p", "policy_file:=" + kPolicy});
+  auto est = start("curvetrack-estimator", {"--ns", "/uav1", "-p", "use_sim_time:=true", "-p", "publish_mode:=clock"});
+  auto sim = start("curvetrack-sim", {"--ns", "/uav1", "-p", "mode:=lockstep", "-p", "model:=fixed_wing", "-p", "duration:=60"});
+  const auto rc = sim->wait_for_exit(60s);
+  ASSERT_TRUE(rc.has_value()) << sim->describe() << ctrl->describe() << est->describe();
+  EXPECT_EQ(*rc, 0) << sim->describe();
+  ASSERT_TRUE(obs.wait([&] { return !obs.tracking_.empty() && obs.seconds(obs.tracking_.back().header().stamp()) > 59.0; }, 5s))
+      << ctrl->describe() << est->describe();
+  std::lock_guard<std::mutex> lock(obs.mutex());
+  const auto& last = obs.tracking_.back();
+  EXPECT_LT(std::abs(last.y_e()), 5.0) << "after " << obs.seconds(last.header().stamp()) << " s";
+  for (const auto& c : obs.commands_) {
+    EXPECT_FALSE(c.safe) << "safe command at " << c.state_stamp;
+    EXPECT_TRUE(c.u_v >= 14.0 && c.u_v <= 24.0 && std::abs(c.u_w) <= 0.6);
+  }
+  stop(ctrl);
+  stop(est);
+  stop(plan);
+  EXPECT_EQ(ctrl->wait_for_exit(5s), std::optional<int>(0)) << ctrl->describe();
+}
+
+// 2. Learner + controller + sim in lockstep: a short training publishes increasing versions and
+// the controller flies them.
+TEST(Flight, ShortTrainingPublishesVersionsTheControllerApplies)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner");
+  Observer obs;
+  auto plan = planner();
+  auto ctrl = controller();
+  auto learner = start("curvetrack-learner", {"-p", "training:=true", "-p", "batch_size:=40", "-p", "max_iterations:=3", "-p",
+                                              "episode_duration:=5.0", "-p", "tolerance:=1e-12", "-p", "seed:=3", "-p", "reset_retry:=0.2"});
+  auto sim = kinematic_sim(0.0);
+  const auto rc = learner->wait_for_exit(60s);
+  ASSERT_TRUE(rc.has_value()) << learner->describe() << ctrl->describe() << sim->describe();
+  EXPECT_EQ(*rc, 0) << learner->describe();
+  EXPECT_NE(learner->output().find("iteration 3 version 4"), std::string::npos) << learner->output();
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version == 4; }, 10s)) << ctrl->describe();
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    std::uint32_t last = 0;
+    std::set<std::uint32_t> seen;
+    for (const auto& c : obs.commands_) {
+      EXPECT_GE(c.policy_version, last) << "versions go back";
+      last = c.policy_version;
+      seen.insert(c.policy_version);
+    }
+    EXPECT_TRUE(seen.count(1) && seen.count(2) && seen.count(3) && seen.count(4));
+    std::set<std::uint32_t> episodes;
+    for (const auto& c : obs.commands_) episodes.insert(c.episode);
+    EXPECT_GE(episodes.size(), 2u) << learner->output() << ctrl->output() << sim->output() << sim->errors();  // the learner reset the vehicle
+    ASSERT_FALSE(obs.status_.empty());
+    EXPECT_EQ(obs.status_.back().iteration(), 3u);
+  }
+  stop(sim);
+  stop(ctrl);
+  stop(plan);
+}
+
+// 3. Bad policies (NaN weight, wrong size, older version) are rejected and counted; the
+// controller keeps flying.
+TEST(Flight, BadPoliciesAreRejectedAndCounted)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim");
+  Observer obs;
+  auto pub = obs.node().create_publisher<curvetrack_msgs::msg::Policy>("/uav1/learning/policy", curvetrack::dds::QosPreset::latched());
+  auto plan = planner();
+  auto ctrl = controller();
+  auto sim = kinematic_sim(0.0);
+  ASSERT_TRUE(pub->wait_for_subscribers(1, 20s));
+  ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > 50; }, 20s)) << ctrl->describe() << sim->describe();
+  auto policy = [](std::uint32_t version, std::vector<double> w) {
+    curvetrack_msgs::msg::Policy p;
+    p.version(version);
+    p.basis("trig9");
+    p.basis_params({50.0});
+    p.weights(std::move(w));
+    p.q(std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1});
+    p.r(std::array<double, 4>{1, 0, 0, 1});
+    return p;
+  };
+  const std::vector<double> good{20, 20, 5, 40, 0, 30, 0, 0, 0};
+  pub->publish(policy(5, good));
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version == 5; }, 10s));
+  std::vector<double> nan = good;
+  nan[2] = std::nan("");
+  pub->publish(policy(6, nan));
+  pub->publish(policy(7, {1, 2, 3}));
+  pub->publish(policy(3, good));
+  ASSERT_TRUE(obs.wait([&] { return obs.counter("controller", "rejected_policies") >= 3; }, 10s)) << ctrl->describe();
+  std::size_t before = 0;
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    EXPECT_EQ(obs.counter("controller", "rejected_policies"), 3);
+    before = obs.commands_.size();
+  }
+  ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > before + 100; }, 10s));  // keeps flying
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    EXPECT_EQ(obs.commands_.back().policy_version, 5u);
+    EXPECT_FALSE(obs.commands_.back().safe);
+  }
+  EXPECT_NE(ctrl->errors().find("non-finite"), std::string::npos) << ctrl->errors();
+  EXPECT_NE(ctrl->errors().find("wrong size"), std::string::npos) << ctrl->errors();
+  EXPECT_NE(ctrl->errors().find("not newer"), std::string::npos) << ctrl->errors();
+  stop(sim);
+  stop(ctrl);
+  stop(plan);
+}
+
+// 4. Kill the learner mid-training: the controller keeps its last policy; a restarted learner
+// resumes at the checkpointed iteration.
+TEST(Flight, LearnerRestartResumesFromItsCheckpoint)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner");
+  const std::string dir = curvetrack::test::make_temp_dir("learner-restart");
+  const std::string ckpt = dir + "/checkpoint.yaml";
+  // UDP only, as the learner is SIGKILLed (see the estimator-loss test).
+  const std::string udp = kSource + "/deploy/profiles/localhost_udp.xml";
+  const std::vector<std::string> learner_args{"-p", "training:=true", "-p", "batch_size:=40", "-p", "max_iterations:=50", "-p",
+                                              "episode_duration:=5.0", "-p", "tolerance:=1e-12", "-p", "reset_retry:=0.2", "-p",
+                                              "checkpoint_file:=" + ckpt, "--dds-profile", udp};
+  Observer obs;
+  auto plan = planner({"--dds-profile", udp});
+  auto ctrl = controller({"--dds-profile", udp});
+  auto learner = start("curvetrack-learner", learner_args);
+  auto sim = kinematic_sim(0.0, {"--dds-profile", udp});
+  ASSERT_TRUE(learner->wait_for_output("iteration 2 version 3", 40s)) << learner->describe() << sim->describe();
+  learner->signal(SIGKILL);
+  ASSERT_TRUE(learner->wait_for_exit(5s).has_value());
+  // The checkpoint on disk is complete (atomic rename) and names the iteration reached.
+  std::ifstream in(ckpt);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string ck = text.str();
+  ASSERT_TRUE(std::regex_search(ck, m, std::regex("iteration: ([0-9]+)"))) << ck;
+  const int iteration = std::stoi(m[1]);
+  ASSERT_TRUE(std::regex_search(ck, m, std::regex("version: ([0-9]+)"))) << ck;
+  const std::uint32_t version = static_cast<std::uint32_t>(std::stoul(m[1]));
+  EXPECT_GE(iteration, 2);
+  EXPECT_EQ(version, static_cast<std::uint32_t>(iteration + 1));
+  // Without the learner, the controller keeps flying its last policy.
+  std::size_t before = 0;
+  std::uint32_t flown = 0;
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty(); }, 5s));
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    before = obs.commands_.size();
+    flown = obs.commands_.back().policy_version;
+  }
+  // Checkpointed before published: the checkpoint is the flown version or the one after it.
+  EXPECT_TRUE(version == flown || version == flown + 1) << "checkpoint " << version << ", flown " << flown;
+  ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > before + 200; }, 10s));
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    for (std::size_t i = before; i < obs.commands_.size(); ++i) EXPECT_EQ(obs.commands_[i].policy_version, flown);
+    EXPECT_FALSE(obs.commands_.back().safe);
+  }
+  auto again = start("curvetrack-learner", learner_args);
+  ASSERT_TRUE(again->wait_for_output("at iteration " + std::to_string(iteration) + ", policy version " + std::to_string(version), 20s))
+      << again->describe();
+  EXPECT_NE(again->output().find("resumed from"), std::string::npos) << again->output();
+  ASSERT_TRUE(again->wait_for_output("iteration " + std::to_string(iteration + 1) + " version", 40s)) << again->describe();
+  EXPECT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version >= version + 1; }, 10s));
+  stop(again);
+  stop(sim);
+  stop(ctrl);
+  stop(plan);
+  std::filesystem::remove_all(dir);
+}
+
+// 5. Kill the estimator: the controller switches to its safe command within the timeout.
+TEST(Flight, EstimatorLossGivesTheSafeCommandWithinTheTimeout)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-estimator");
+  Observer obs;
+  auto plan = planner();
+  // UDP only: a SIGKILLed process can die holding a Fast DDS shared-memory mutex, which stalls its
+  // SHM peers ("Interprocess mutex timeout"); over UDP a crash is just a silent peer.
+  const std::string udp = kSource + "/deploy/profiles/localhost_udp.xml";
+  auto ctrl = controller({"-p", "kind:=bs", "-p", "state_timeout:=0.5", "--dds-profile", udp});
+  auto est = start("curvetrack-estimator", {"--ns", "/uav1", "-p", "use_sim_time:=true", "-p", "publish_mode:=clock", "--dds-profile", udp});
+  auto sim = start("curvetrack-sim", {"--ns", "/uav1", "-p", "mode:=lockstep", "-p", "model:=kinematic", "-p", "lockstep_timeout:=0.05",
+                                      "--dds-profile", udp});
+  ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > 100; }, 20s)) << ctrl->describe() << est->describe() << sim->describe();
+  est->signal(SIGKILL);
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().safe; }, 20s)) << ctrl->describe() << sim->describe();
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    double last_normal = 0.0, first_safe = -1.0;
+    for (const auto& c : obs.commands_) {
+      if (!c.safe) last_normal = c.state_stamp;
+      else if (first_safe < 0) first_safe = c.state_stamp;
+    }
+    ASSERT_GE(first_safe, 0.0);
+    EXPECT_GT(first_safe - last_normal, 0.5 - 1e-6);
+    EXPECT_LT(first_safe - last_normal, 0.5 + 0.1);  // within the timeout plus a few steps
+    const auto& c = obs.commands_.back();
+    EXPECT_EQ(c.controller, "safe");
+    EXPECT_DOUBLE_EQ(c.u_v, 19.0);
+    EXPECT_DOUBLE_EQ(c.u_w, 0.0);
+  }
+  EXPECT_TRUE(obs.wait([&] { return obs.counter("controller", "stale_state") > 0; }, 5s));
+  EXPECT_NE(ctrl->errors().find("safe command"), std::string::npos) << ctrl->errors();
+  stop(sim);
+  stop(ctrl);
+  stop(plan);
+}

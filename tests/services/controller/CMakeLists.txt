@@ -1,0 +1,3 @@
+curvetrack_add_gtest(test_controller_service
+  SOURCES test_controller.cpp
+  DEPS curvetrack_controller_lib curvetrack_model curvetrack_learning)

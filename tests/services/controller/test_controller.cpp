@@ -1,0 +1,361 @@
+// The onboard controller's logic without DDS: commands only with a path, VTP restarts on episodes,
+// policy updates checked, safe command on stale state, IRL samples integrated at the control rate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "controller/controller.hpp"
+#include "control/frenet.hpp"
+#include "model/kinematic_model.hpp"
+#include "path/path_file.hpp"
+#include "time/time_point.hpp"
+
+using namespace curvetrack;
+namespace msg = curvetrack_msgs::msg;
+
+namespace {
+
+const std::string kTrainingPath = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/paths/training.yaml";
+
+msg::Path path_message(std::uint32_t id = 1, InputBox box = {})
+{
+  const path::PathFile pf = path::load_path_file(kTrainingPath);
+  msg::Path m;
+  m.path_id(id);
+  m.closed(pf.path.closed());
+  m.v_d(pf.v_d);
+  m.length(pf.path.length());
+  m.box().v_min(box.v_min);
+  m.box().v_max(box.v_max);
+  m.box().w_max(box.w_max);
+  for (const auto& c : pf.path.control_points()) {
+    msg::Point2 p;
+    p.x(c.x());
+    p.y(c.y());
+    m.control_points().push_back(p);
+  }
+  return m;
+}
+
+path::Path training_path() { return path::load_path_file(kTrainingPath).path; }
+
+std::int64_t ns(double seconds) { return time::seconds_to_nanoseconds(seconds); }
+
+msg::VehicleState state(double t, double x, double y, double psi)
+{
+  msg::VehicleState s;
+  time::to_idl(ns(t), s.header().stamp());
+  s.x(x);
+  s.y(y);
+  s.psi(psi);
+  s.course(psi);
+  s.v(19.0);
+  return s;
+}
+
+msg::Policy policy_message(std::uint32_t version, const Eigen::VectorXd& W, const std::string& basis = "trig9",
+                           std::vector<double> params = {50.0})
+{
+  msg::Policy p;
+  p.version(version);
+  p.basis(basis);
+  p.basis_params(params);
+  p.weights(std::vector<double>(W.data(), W.data() + W.size()));
+  std::array<double, 9> q{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  p.q(q);
+  p.r(std::array<double, 4>{1, 0, 0, 1});
+  return p;
+}
+
+controller::ControllerParams params(const std::string& kind = "irl")
+{
+  controller::ControllerParams p;
+  p.kind = kind;
+  return p;
+}
+
+msg::EpisodeStart episode(std::uint32_t id, double t, double s0, std::uint32_t path_id = 1)
+{
+  msg::EpisodeStart e;
+  time::to_idl(ns(t), e.header().stamp());
+  e.vehicle("/uav1");
+  e.episode(id);
+  e.kind(1);
+  e.path_id(path_id);
+  e.s0(s0);
+  return e;
+}
+
+// Flies the kinematic model in closed loop with the controller for `duration` from error e0 at s0.
+struct FlightResult {
+  double final_abs_y_e = 0.0;
+  int outside_box = 0;
+  int commands = 0;
+  int samples = 0;
+};
+
+FlightResult fly(controller::OnboardController& c, const Eigen::Vector3d& e0, double s0, double duration, double dt = 0.02)
+{
+  const path::Path p = training_path();
+  c.on_episode(episode(1, 0.0, s0));
+  const control::VehiclePose start = control::pose_from_error(e0, p.at(s0));
+  model::KinematicModel m;
+  model::Pose pose{start.x, start.y, start.psi};
+  FlightResult r;
+  const InputBox box;
+  for (int k = 0; k * dt < duration; ++k) {
+    auto out = c.on_state(state(k * dt, pose.x, pose.y, pose.psi));
+    if (!out) continue;
+    ++r.commands;
+    if (!box.contains(out->command.u_v(), out->command.u_w())) ++r.outside_box;
+    if (out->sample) ++r.samples;
+    r.final_abs_y_e = std::abs(out->tracking.y_e());
+    pose = m.step(pose, out->command.u_v(), out->command.u_w(), dt);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(OnboardController, NoPathNoCommand)
+{
+  controller::OnboardController c(params());
+  EXPECT_FALSE(c.on_state(state(0.0, 0, 0, 0)).has_value());
+  EXPECT_EQ(c.counters().states_without_path, 1);
+  EXPECT_FALSE(c.safe_command(ns(10.0)).has_value());
+}
+
+TEST(OnboardController, CommandOnThePathIsTheFeedForwardInsideTheBox)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const path::PathPoint p0 = training_path().at(0.0);
+  auto out = c.on_state(state(0.0, p0.x, p0.y, p0.psi));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_NEAR(out->tracking.y_e(), 0.0, 1e-6);
+  EXPECT_NEAR(out->tracking.x_e(), 0.0, 1e-6);
+  EXPECT_TRUE(InputBox{}.contains(out->command.u_v(), out->command.u_w()));
+  EXPECT_EQ(out->command.controller(), "irl");
+  EXPECT_EQ(out->command.policy_version(), 0u);
+  EXPECT_EQ(time::from_idl(out->command.state_stamp()), 0);
+  EXPECT_FALSE(out->command.safe_mode());
+  // A state that is not newer gives no second command.
+  EXPECT_FALSE(c.on_state(state(0.0, p0.x, p0.y, p0.psi)).has_value());
+  EXPECT_EQ(c.counters().old_states, 1);
+}
+
+TEST(OnboardController, RefusesABadPathAndKeepsTheOld)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message(1)), "");
+  msg::Path bad = path_message(2);
+  bad.control_points().resize(2);
+  EXPECT_NE(c.set_path(bad), "");
+  EXPECT_EQ(c.path_id(), 1u);
+  EXPECT_EQ(c.counters().rejected_paths, 1);
+  msg::Path infeasible = path_message(3);
+  infeasible.v_d(30.0);
+  EXPECT_NE(c.set_path(infeasible), "");
+  EXPECT_EQ(c.path_id(), 1u);
+}
+
+TEST(OnboardController, PolicyUpdatesAreChecked)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const Eigen::VectorXd W = c.policy()->weights;
+  using controller::PolicyDecision;
+  EXPECT_EQ(c.offer_policy(policy_message(2, W * 1.1)), PolicyDecision::kApplied);
+  EXPECT_EQ(c.policy_version(), 2u);
+  EXPECT_EQ(c.offer_policy(policy_message(2, W * 1.1)), PolicyDecision::kDuplicate);
+  EXPECT_EQ(c.offer_policy(policy_message(1, W)), PolicyDecision::kOlder);
+  Eigen::VectorXd nan = W;
+  nan[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(c.offer_policy(policy_message(3, nan)), PolicyDecision::kNonFinite);
+  EXPECT_EQ(c.offer_policy(policy_message(3, W.head(5))), PolicyDecision::kWrongSize);
+  EXPECT_EQ(c.offer_policy(policy_message(3, W, "no_such_basis", {})), PolicyDecision::kUnknownBasis);
+  EXPECT_EQ(c.policy_version(), 2u);
+  EXPECT_EQ(c.counters().rejected_policies, 4);
+  EXPECT_EQ(c.counters().policies_applied, 1);
+  EXPECT_EQ(c.counters().duplicate_policies, 1);
+  // The applied weights are the ones flown.
+  EXPECT_TRUE(c.policy()->weights.isApprox(W * 1.1));
+  const path::PathPoint p0 = training_path().at(100.0);
+  c.on_episode(episode(1, 0.0, 100.0));
+  auto out = c.on_state(state(0.0, p0.x + 5, p0.y + 20, p0.psi));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->command.policy_version(), 2u);
+}
+
+TEST(OnboardController, BaselinesRefusePolicies)
+{
+  controller::OnboardController c(params("bs"));
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_EQ(c.offer_policy(policy_message(5, Eigen::VectorXd::Ones(9))), controller::PolicyDecision::kNotIrl);
+}
+
+TEST(OnboardController, SafeCommandWhenTheStateIsStale)
+{
+  controller::ControllerParams p = params();
+  p.state_timeout = 0.5;
+  controller::OnboardController c(p);
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_FALSE(c.safe_command(ns(5.0)).has_value());  // no state yet: nothing to be stale
+  const path::PathPoint p0 = training_path().at(0.0);
+  ASSERT_TRUE(c.on_state(state(1.0, p0.x, p0.y, p0.psi)).has_value());
+  EXPECT_FALSE(c.safe_command(ns(1.4)).has_value());
+  auto safe = c.safe_command(ns(1.6));
+  ASSERT_TRUE(safe.has_value());
+  EXPECT_TRUE(safe->safe_mode());
+  EXPECT_EQ(safe->controller(), "safe");
+  EXPECT_DOUBLE_EQ(safe->u_v(), 19.0);  // v_d, inside the box
+  EXPECT_DOUBLE_EQ(safe->u_w(), 0.0);
+  EXPECT_EQ(time::from_idl(safe->state_stamp()), ns(1.6));  // the clock time: lockstep keeps stepping
+  EXPECT_TRUE(c.in_safe_mode());
+  EXPECT_EQ(c.counters().stale_state, 1);
+  // A fresh state ends the safe mode.
+  ASSERT_TRUE(c.on_state(state(1.62, p0.x, p0.y, p0.psi)).has_value());
+  EXPECT_FALSE(c.in_safe_mode());
+}
+
+TEST(OnboardController, SafeSpeedIsClampedIntoTheBox)
+{
+  controller::OnboardController c(params("bs"));
+  msg::Path m = path_message(1, InputBox{10.0, 18.0, 0.6});
+  m.v_d(15.0);
+  ASSERT_EQ(c.set_path(m), "");
+  const path::PathPoint p0 = training_path().at(0.0);
+  ASSERT_TRUE(c.on_state(state(0.0, p0.x, p0.y, p0.psi)).has_value());
+  auto safe = c.safe_command(ns(2.0));
+  ASSERT_TRUE(safe.has_value());
+  EXPECT_DOUBLE_EQ(safe->u_v(), 15.0);
+  EXPECT_TRUE((InputBox{10.0, 18.0, 0.6}.contains(safe->u_v(), safe->u_w())));
+}
+
+TEST(OnboardController, EpisodeRestartsTheVtpAndTagsCommands)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const path::Path p = training_path();
+  const path::PathPoint a = p.at(0.0);
+  ASSERT_TRUE(c.on_state(state(1.0, a.x, a.y, a.psi)).has_value());
+  // The state at t_r = 1.0 was already answered with episode 0: the restart asks for a recompute.
+  EXPECT_TRUE(c.on_episode(episode(7, 1.0, 500.0)));
+  auto again = c.recompute();
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->command.episode(), 7u);
+  EXPECT_NEAR(again->tracking.s(), 500.0, 1e-6);
+  // The VTP then runs at v_d from s0.
+  const path::PathPoint b = p.at(500.0 + 19.0 * 0.5);
+  auto later = c.on_state(state(1.5, b.x, b.y, b.psi));
+  ASSERT_TRUE(later.has_value());
+  EXPECT_NEAR(later->tracking.s(), 509.5, 1e-6);
+  EXPECT_NEAR(later->tracking.y_e(), 0.0, 1e-6);
+  // States from before the episode start are ignored; a latched duplicate changes nothing.
+  EXPECT_FALSE(c.on_episode(episode(7, 1.0, 500.0)));
+  EXPECT_FALSE(c.on_episode(episode(8, 3.0, 100.0)));
+  EXPECT_FALSE(c.on_state(state(2.0, b.x, b.y, b.psi)).has_value());
+}
+
+TEST(OnboardController, EpisodeBeforePathIsAppliedWithIt)
+{
+  controller::OnboardController c(params());
+  EXPECT_FALSE(c.on_episode(episode(3, 0.0, 200.0)));
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_EQ(c.episode(), 3u);
+  const path::PathPoint q = training_path().at(200.0);
+  auto out = c.on_state(state(0.0, q.x, q.y, q.psi));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_NEAR(out->tracking.s(), 200.0, 1e-6);
+}
+
+TEST(OnboardController, IrlSamplesIntegrateTheCostAtTheControlRate)
+{
+  controller::ControllerParams p = params();
+  p.sample_interval = 0.1;
+  controller::OnboardController c(p);
+  ASSERT_EQ(c.set_path(path_message()), "");
+  c.on_episode(episode(1, 0.0, 300.0));
+  const path::Path path = training_path();
+  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(10.0, -20.0, 0.5), path.at(300.0));
+  model::KinematicModel model;
+  model::Pose pose{start.x, start.y, start.psi};
+  const double dt = 0.02;
+  std::vector<msg::IrlSample> samples;
+  std::vector<double> cost_rate, u_cost;
+  double manual = 0.0;
+  std::vector<double> rates;
+  for (int k = 0; k <= 50; ++k) {
+    auto out = c.on_state(state(k * dt, pose.x, pose.y, pose.psi));
+    ASSERT_TRUE(out.has_value());
+    rates.push_back(out->tracking.cost_rate());
+    if (out->sample) samples.push_back(*out->sample);
+    pose = model.step(pose, out->command.u_v(), out->command.u_w(), dt);
+  }
+  ASSERT_EQ(samples.size(), 10u);  // 1 s of flight, T = 0.1 s back to back
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    EXPECT_NEAR(samples[i].interval(), 0.1, 1e-9);
+    EXPECT_EQ(samples[i].policy_version(), 0u);
+    EXPECT_EQ(samples[i].episode(), 1u);
+    EXPECT_EQ(samples[i].sequence_number(), i + 1);
+    EXPECT_GT(samples[i].rho(), 0.0);
+    if (i > 0) {
+      for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(samples[i].e_start()[j], samples[i - 1].e_end()[j]);  // back to back
+    }
+  }
+  // rho is bounded by the rates' extremes over the interval times T.
+  const double max_rate = *std::max_element(rates.begin(), rates.begin() + 6);
+  const double min_rate = *std::min_element(rates.begin(), rates.begin() + 6);
+  EXPECT_LE(samples[0].rho(), max_rate * 0.1 + 1e-9);
+  EXPECT_GE(samples[0].rho(), min_rate * 0.1 - 1e-9);
+  (void)manual;
+}
+
+TEST(OnboardController, PolicySwitchDropsTheOpenInterval)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const path::Path path = training_path();
+  const path::PathPoint q = path.at(0.0);
+  int samples_v0 = 0, samples_v5 = 0;
+  for (int k = 0; k < 30; ++k) {
+    if (k == 7) {
+      ASSERT_EQ(c.offer_policy(policy_message(5, c.policy()->weights * 0.9)), controller::PolicyDecision::kApplied);
+    }
+    const path::PathPoint r = path.at(19.0 * 0.02 * k);
+    auto out = c.on_state(state(0.02 * k, r.x, r.y + 1.0, r.psi));
+    ASSERT_TRUE(out.has_value());
+    if (out->sample) (out->sample->policy_version() == 0 ? samples_v0 : samples_v5)++;
+  }
+  (void)q;
+  EXPECT_EQ(samples_v0, 1);  // [0, 0.1]; the interval open at the switch is dropped
+  EXPECT_EQ(c.counters().dropped_intervals, 1);
+  EXPECT_GE(samples_v5, 3);
+}
+
+TEST(OnboardController, EveryKindConvergesOnTheKinematicModelWithinTheBox)
+{
+  for (const std::string kind : {"irl", "plos", "nlgl", "bs"}) {
+    controller::OnboardController c(params(kind));
+    ASSERT_EQ(c.set_path(path_message()), "") << kind;
+    const FlightResult r = fly(c, Eigen::Vector3d(0.0, 30.0, 0.3), 200.0, 60.0);
+    EXPECT_EQ(r.outside_box, 0) << kind;
+    EXPECT_EQ(c.counters().clipped_commands, 0) << kind;
+    EXPECT_EQ(r.commands, 3000) << kind;
+    EXPECT_LT(r.final_abs_y_e, 5.0) << kind;
+    if (kind == "irl") EXPECT_EQ(r.samples, 599) << kind;  // 60 s / 0.1 s, the last interval still open
+    else EXPECT_EQ(r.samples, 0) << kind;
+  }
+}
+
+TEST(OnboardController, PolicyFileIsFlownAsVersionZero)
+{
+  const learning::PolicyFile pf = learning::load_policy_file(std::string(CURVETRACK_SOURCE_DIR) + "/deploy/policies/default.yaml");
+  controller::OnboardController c(params(), pf);
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_TRUE(c.policy()->weights.isApprox(pf.policy.weights));
+  EXPECT_EQ(c.policy_version(), 0u);
+  // A learner's first version replaces it.
+  EXPECT_EQ(c.offer_policy(policy_message(1, pf.policy.weights * 0.5)), controller::PolicyDecision::kApplied);
+}

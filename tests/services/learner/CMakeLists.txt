@@ -1,0 +1,3 @@
+curvetrack_add_gtest(test_learner_service
+  SOURCES test_learner.cpp
+  DEPS curvetrack_learner_lib curvetrack_learning curvetrack_test_process)

@@ -1,0 +1,272 @@
+// The learner's logic without DDS: on-policy batches, versions, checkpoints, episode orchestration.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "control/irl_controller.hpp"
+#include "learner/checkpoint.hpp"
+#include "learner/episode_scheduler.hpp"
+#include "learner/learner.hpp"
+#include "learning/closed_loop.hpp"
+#include "path/path_file.hpp"
+#include "support/process.hpp"
+#include "time/time_point.hpp"
+
+using namespace curvetrack;
+namespace msg = curvetrack_msgs::msg;
+
+namespace {
+
+const std::string kTrainingPath = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/paths/training.yaml";
+
+learner::LearnerParams small_params()
+{
+  learner::LearnerParams p;
+  p.batch_size = 60;
+  p.max_iterations = 5;
+  return p;
+}
+
+msg::IrlSample to_message(const learning::IrlSample& s, std::uint32_t episode = 0, double stamp = 0.0)
+{
+  msg::IrlSample m;
+  time::to_idl(time::seconds_to_nanoseconds(stamp), m.header().stamp());
+  m.policy_version(s.policy_version);
+  m.episode(episode);
+  for (int i = 0; i < 3; ++i) {
+    m.e_start()[i] = s.e_start[i];
+    m.e_end()[i] = s.e_end[i];
+  }
+  m.rho(s.rho);
+  m.interval(s.interval);
+  return m;
+}
+
+// On-policy samples of the learner's current policy, flown on the kinematic model.
+std::vector<msg::IrlSample> fly_samples(const learner::PolicyLearner& l, int episodes, std::uint64_t seed)
+{
+  const path::Path path = path::load_path_file(kTrainingPath).path;
+  control::CriticPolicy policy;
+  policy.basis = std::shared_ptr<const control::CriticBasis>(control::make_basis(l.basis().name(), l.basis().params()));
+  policy.weights = l.weights();
+  control::IrlController controller(policy);
+  learning::EpisodeRunner runner(path);
+  learning::StartSampler sampler(path, learning::StartBox{}, seed);
+  std::vector<msg::IrlSample> out;
+  for (int e = 0; e < episodes; ++e) {
+    const learning::TrackingStart start = sampler.next(19.0 * 10.0);
+    learning::EpisodeSettings es;
+    es.duration = 10.0;
+    es.s0 = start.s0;
+    es.e0 = start.e0;
+    es.sample_interval = 0.1;
+    es.sample_spacing = 0.5;
+    es.policy_version = l.version();
+    for (const auto& s : runner.run(controller, es).samples) out.push_back(to_message(s));
+  }
+  return out;
+}
+
+msg::Path path_message(std::uint32_t id = 1)
+{
+  const path::PathFile pf = path::load_path_file(kTrainingPath);
+  msg::Path m;
+  m.path_id(id);
+  m.closed(false);
+  m.v_d(19.0);
+  for (const auto& c : pf.path.control_points()) {
+    msg::Point2 p;
+    p.x(c.x());
+    p.y(c.y());
+    m.control_points().push_back(p);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(PolicyLearner, StartsWithTheLqrPolicyAsVersionOne)
+{
+  learner::PolicyLearner l(small_params());
+  l.start(19.0, InputBox{});
+  EXPECT_EQ(l.version(), 1u);
+  EXPECT_EQ(l.iteration(), 0);
+  EXPECT_EQ(l.weights().size(), 9);
+  const msg::Policy p = l.policy_message();
+  EXPECT_EQ(p.version(), 1u);
+  EXPECT_EQ(p.basis(), "trig9");
+  EXPECT_EQ(p.weights().size(), 9u);
+  EXPECT_DOUBLE_EQ(p.q()[4], 1.0);
+  EXPECT_DOUBLE_EQ(p.r()[3], 1.0);
+}
+
+TEST(PolicyLearner, AFullOnPolicyBatchGivesTheNextVersion)
+{
+  learner::PolicyLearner l(small_params());
+  l.start(19.0, InputBox{});
+  const Eigen::VectorXd W0 = l.weights();
+  for (const auto& s : fly_samples(l, 6, 3)) l.add_sample(s);
+  ASSERT_TRUE(l.batch_ready());
+  const learner::UpdateOutcome o = l.update();
+  ASSERT_TRUE(o.accepted) << o.reason;
+  EXPECT_EQ(l.iteration(), 1);
+  EXPECT_EQ(l.version(), 2u);
+  EXPECT_GT(o.condition, 0.0);
+  EXPECT_NEAR(o.delta, (l.weights() - W0).norm(), 1e-12);
+  // Samples of the old version are dropped from now on.
+  const auto old = fly_samples(l, 1, 4);  // flown with the new version: accepted
+  msg::IrlSample stale = old.front();
+  stale.policy_version(1);
+  const auto dropped = l.samples_dropped();
+  EXPECT_FALSE(l.add_sample(stale));
+  EXPECT_EQ(l.samples_dropped(), dropped + 1);
+  EXPECT_TRUE(l.add_sample(old.front()));
+}
+
+TEST(PolicyLearner, SamplesOutsideTheCompactSetAreCut)
+{
+  learner::PolicyLearner l(small_params());
+  l.start(19.0, InputBox{});
+  msg::IrlSample s = fly_samples(l, 1, 1).front();
+  s.e_end()[1] = 301.0;
+  EXPECT_FALSE(l.add_sample(s));
+  s.e_end()[1] = 0.0;
+  s.interval(0.0);
+  EXPECT_FALSE(l.add_sample(s));
+  EXPECT_EQ(l.batch_fill(), 0u);
+}
+
+TEST(PolicyLearner, StopsAtMaxIterationsAndTheGradientRuleWorksToo)
+{
+  learner::LearnerParams p = small_params();
+  p.rule = learning::UpdateRule::gradient;
+  p.max_iterations = 2;
+  p.batch_size = 30;
+  learner::PolicyLearner l(p);
+  l.start(19.0, InputBox{});
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& s : fly_samples(l, 4, 10 + k)) l.add_sample(s);
+    ASSERT_TRUE(l.batch_ready());
+    ASSERT_TRUE(l.update().accepted);
+  }
+  EXPECT_TRUE(l.done());
+  EXPECT_EQ(l.version(), 3u);
+  EXPECT_FALSE(l.add_sample(fly_samples(l, 1, 20).front()));  // finished: nothing more is taken
+}
+
+TEST(Checkpoint, RoundTripsAtomicallyAndResumesAtTheSameIteration)
+{
+  const std::string dir = test::make_temp_dir("learner-ckpt");
+  const std::string file = dir + "/ckpt.yaml";
+  learner::PolicyLearner l(small_params());
+  l.start(19.0, InputBox{});
+  for (const auto& s : fly_samples(l, 6, 3)) l.add_sample(s);
+  ASSERT_TRUE(l.update().accepted);
+  learner::save_checkpoint(l.checkpoint(17), file);
+  for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "ckpt.yaml");  // no temp left
+  const auto c = learner::load_checkpoint(file);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->iteration, 1);
+  EXPECT_EQ(c->version, 2u);
+  EXPECT_EQ(c->next_episode, 17u);
+  EXPECT_TRUE(c->weights.isApprox(l.weights(), 1e-15));
+  learner::PolicyLearner resumed(small_params());
+  resumed.start(19.0, InputBox{}, c);
+  EXPECT_EQ(resumed.iteration(), 1);
+  EXPECT_EQ(resumed.version(), 2u);
+  EXPECT_TRUE(resumed.weights().isApprox(l.weights(), 1e-15));
+  EXPECT_FALSE(learner::load_checkpoint(dir + "/none.yaml").has_value());
+  std::ofstream(dir + "/bad.yaml") << "iteration: [1\n";
+  EXPECT_THROW(learner::load_checkpoint(dir + "/bad.yaml"), InputError);
+  std::ofstream(dir + "/partial.yaml") << "iteration: 3\n";
+  EXPECT_THROW(learner::load_checkpoint(dir + "/partial.yaml"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Checkpoint, OfAnotherBasisIsRefused)
+{
+  learner::Checkpoint c;
+  c.basis = "paper9";
+  c.weights = Eigen::VectorXd::Ones(9);
+  learner::PolicyLearner l(small_params());
+  EXPECT_THROW(l.start(19.0, InputBox{}, c), std::invalid_argument);
+}
+
+TEST(EpisodeScheduler, ResetsAreSeededAcknowledgedAndEnded)
+{
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  learner::EpisodeScheduler a(learning::StartBox{}, 5.0, 300.0, 42, 1.0);
+  learner::EpisodeScheduler b(learning::StartBox{}, 5.0, 300.0, 42, 1.0);
+  EXPECT_TRUE(a.due(t0).empty());  // no path yet
+  ASSERT_EQ(a.set_path("/uav1", path_message()), "");
+  ASSERT_EQ(b.set_path("/uav1", path_message()), "");
+  const auto first = a.due(t0);
+  ASSERT_EQ(first.size(), 1u);
+  const msg::SimCommand& c = first.front();
+  EXPECT_EQ(c.kind(), 1);
+  EXPECT_EQ(c.vehicle(), "/uav1");
+  EXPECT_EQ(c.episode(), 1u);
+  EXPECT_EQ(c.path_id(), 1u);
+  EXPECT_LE(std::abs(c.x_e()), 50.0);
+  EXPECT_LE(std::abs(c.y_e()), 50.0);
+  EXPECT_LE(std::abs(c.psi_e()), M_PI);
+  const auto same = b.due(t0);
+  EXPECT_DOUBLE_EQ(same.front().y_e(), c.y_e());  // reproducible from the seed
+  EXPECT_DOUBLE_EQ(same.front().s0(), c.s0());
+  EXPECT_TRUE(a.due(t0 + std::chrono::milliseconds(500)).empty());
+  const auto retry = a.due(t0 + std::chrono::milliseconds(1500));  // not acknowledged: sent again
+  ASSERT_EQ(retry.size(), 1u);
+  EXPECT_EQ(retry.front().episode(), 1u);
+  msg::EpisodeStart ack;
+  ack.vehicle("/uav1");
+  ack.episode(1);
+  time::to_idl(time::seconds_to_nanoseconds(10.0), ack.header().stamp());
+  a.on_episode_start(ack);
+  EXPECT_EQ(a.active_episode("/uav1"), 1u);
+  EXPECT_TRUE(a.due(t0 + std::chrono::seconds(5)).empty());
+  learning::IrlSample s;
+  s.interval = 0.1;
+  EXPECT_FALSE(a.on_sample("/uav1", to_message(s, 1, 12.0)));
+  EXPECT_FALSE(a.on_sample("/uav1", to_message(s, 0, 16.0)));  // another episode's sample
+  EXPECT_TRUE(a.on_sample("/uav1", to_message(s, 1, 15.0)));   // duration reached
+  const auto next = a.due(t0 + std::chrono::seconds(6));
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next.front().episode(), 2u);
+  ack.episode(2);
+  time::to_idl(time::seconds_to_nanoseconds(15.02), ack.header().stamp());
+  a.on_episode_start(ack);
+  s.e_end = Eigen::Vector3d(0.0, -350.0, 0.0);
+  EXPECT_TRUE(a.on_sample("/uav1", to_message(s, 2, 15.5)));  // left the compact set: cut
+  EXPECT_EQ(a.episodes_cut(), 1u);
+  EXPECT_EQ(a.next_episode(), 3u);
+}
+
+TEST(EpisodeScheduler, FixedStartsRepeatTheSequence)
+{
+  using Clock = std::chrono::steady_clock;
+  learner::EpisodeScheduler a(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  ASSERT_EQ(a.set_path("/uav1", path_message()), "");
+  const auto first = a.due(Clock::now());
+  ASSERT_EQ(first.size(), 1u);
+  a.restart_starts();
+  const auto again = a.due(Clock::now());
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again.front().episode(), 2u);  // a new episode ...
+  EXPECT_DOUBLE_EQ(again.front().s0(), first.front().s0());  // ... from the same start
+  EXPECT_DOUBLE_EQ(again.front().psi_e(), first.front().psi_e());
+}
+
+TEST(PolicyLearner, RelativeToleranceIsScaleFree)
+{
+  learner::LearnerParams p = small_params();
+  p.relative_tolerance = true;
+  p.tolerance = 10.0;  // any step smaller than 10 ||W||: converged after one update
+  learner::PolicyLearner l(p);
+  l.start(19.0, InputBox{});
+  for (const auto& s : fly_samples(l, 6, 3)) l.add_sample(s);
+  ASSERT_TRUE(l.update().accepted);
+  EXPECT_TRUE(l.converged());
+  EXPECT_TRUE(l.done());
+}

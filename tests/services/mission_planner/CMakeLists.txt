@@ -1,0 +1,3 @@
+curvetrack_add_gtest(test_mission_planner_service
+  SOURCES test_mission_planner.cpp
+  DEPS curvetrack_mission_planner_lib)
