@@ -241,9 +241,12 @@ TEST_F(Tools, RecordReplayRecordKeepsEveryPayloadInOrder)
   EXPECT_EQ(ma, mb);
 }
 
-TEST_F(Tools, SensorTopicsAreRecordedBestEffortAndNewNamespacesAreFoundAtRuntime)
+TEST_F(Tools, RecorderMatchesWriterQosAndFindsNamespacesAtRuntime)
 {
   const std::string file = dir_ + "/ns.mcap";
+  // Latched before the recorder exists: recorded all the same (transient local reader).
+  auto latched = start("curvetrack-dds-probe", {"talk", "--types", "Policy", "--qos", "latched", "--ns", "/vb", "--stay"});
+  ASSERT_TRUE(latched->wait_for_output("done", 20s)) << latched->describe();
   auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", "/va,/vb", "--deny", "*/Path"});
   ASSERT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
   auto va = start("curvetrack-dds-probe", {"talk", "--types", "Imu", "--qos", "sensor", "--ns", "/va", "--count", "3",
@@ -257,7 +260,7 @@ TEST_F(Tools, SensorTopicsAreRecordedBestEffortAndNewNamespacesAreFoundAtRuntime
                                            "--wait-subscribers", "1", "--timeout-ms", "30000", "--stay"});
   ASSERT_TRUE(vb->wait_for_output("done", 40s)) << vb->describe() << recorder->describe();
   ASSERT_TRUE(denied->wait_for_output("done", 20s) && outside->wait_for_output("done", 20s));
-  ASSERT_TRUE(recorder->wait_for_output("received 5 written 5\n", 20s)) << recorder->describe();
+  ASSERT_TRUE(recorder->wait_for_output("received 6 written 6\n", 20s)) << recorder->describe();
   recorder->signal(SIGINT);
   ASSERT_EQ(recorder->wait_for_exit(20s), std::optional<int>(0)) << recorder->describe();
   const auto summary = mcap::read_summary(file);
@@ -268,7 +271,10 @@ TEST_F(Tools, SensorTopicsAreRecordedBestEffortAndNewNamespacesAreFoundAtRuntime
   EXPECT_EQ(channels.count("/vb/Imu"), 1u) << "a namespace that appeared later is recorded\n" << recorder->describe();
   EXPECT_EQ(channels.count("/vc/Imu"), 0u) << "outside the chosen namespaces";
   EXPECT_EQ(channels.count("/va/Path"), 0u) << "denied";
-  EXPECT_EQ(summary.statistics->message_count, 5u);
+  EXPECT_EQ(summary.statistics->message_count, 6u);
+  ASSERT_EQ(channels.count("/vb/Policy"), 1u);
+  EXPECT_EQ(channels["/vb/Policy"].at("durability"), "transient_local");
+  EXPECT_EQ(channels["/vb/Policy"].at("depth"), "1");
 }
 
 TEST_F(Tools, SigkilledRecordingIsReadableAndRecovers)

@@ -1,0 +1,39 @@
+// curvetrack-recorder's parameters (ROS 2 params file / -p) and its own flags.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/command_line.hpp"
+#include "config/parameter_set.hpp"
+#include "config/schema.hpp"
+
+namespace curvetrack::recorder {
+
+struct RecorderParams {
+  std::string output;                   // "" -> recording-YYYYmmdd-HHMMSS.mcap
+  std::vector<std::string> namespaces;  // {} = all
+  std::vector<std::string> allow;       // {} = all
+  std::vector<std::string> deny;
+  std::int64_t chunk_size = 1 << 20;    // [B]
+  double max_chunk_duration = 1.0;      // [s] an open chunk is written out at least this often
+  std::int64_t reader_depth = 1000;     // keep_last depth of the recorder's readers
+
+  static config::Schema schema();
+  static RecorderParams from(const config::ParameterSet& p);
+};
+
+// The flags (they override the parameters of the same name); lists are comma-separated.
+struct RecorderFlags {
+  std::string output;
+  std::string recover;  // --recover FILE: rewrite FILE as an indexed file and exit
+  std::string namespaces;
+  std::string allow;
+  std::string deny;
+  config::CommandLine command_line();
+  // Applies the given flags to params; throws InputError for a bad list entry.
+  void apply(RecorderParams& params) const;
+};
+
+}  // namespace curvetrack::recorder

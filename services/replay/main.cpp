@@ -1,0 +1,45 @@
+// curvetrack-replay FILE: republishes an MCAP recording over DDS (see replay_node.hpp).
+#include <iostream>
+#include <system_error>
+
+#include "config/command_line.hpp"
+#include "core/input_error.hpp"
+#include "dds/shutdown.hpp"
+#include "mcap/format_error.hpp"
+#include "replay/replay_node.hpp"
+#include "replay/replay_params.hpp"
+#include "service/node_options.hpp"
+
+int main(int argc, char** argv)
+{
+  using namespace curvetrack;
+  dds::Shutdown::install();
+  replay::ReplayFlags flags;
+  auto [args, params] = config::parse_or_exit<replay::ReplayParams>(argc, argv, flags.command_line());
+  try {
+    flags.apply(params);
+  } catch (const InputError& e) {
+    config::exit_with_input_error(argv[0], e);
+  }
+  try {
+    dds::Node node(service::node_options(args));
+    return replay::run_replay(node, params, std::cout);
+  } catch (const InputError& e) {
+    config::exit_with_input_error(argv[0], e);
+  } catch (const mcap::FormatError& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << "\n";
+    if (e.kind() == mcap::FormatError::Kind::Truncated)
+      std::cerr << argv[0] << ": if a recorder was killed while writing it, `curvetrack-recorder --recover "
+                << params.file << "` rewrites what it holds as a complete file\n";
+    return InputError::kExitCode;
+  } catch (const std::system_error& e) {
+    std::cerr << argv[0] << ": error: " << params.file << ": " << e.what() << "\n";
+    return InputError::kExitCode;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << argv[0] << ": error: " << params.file << ": " << e.what() << "\n";
+    return InputError::kExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << argv[0] << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

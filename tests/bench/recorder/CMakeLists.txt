@@ -1,0 +1,3 @@
+curvetrack_add_benchmark(bench_recorder SOURCES bench_recorder.cpp
+  DEPS curvetrack_recorder_lib curvetrack_dds curvetrack_test_process curvetrack_test_support)
+add_dependencies(bench_recorder curvetrack-recorder)

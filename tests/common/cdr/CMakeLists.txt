@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_cdr SOURCES test_cdr.cpp DEPS curvetrack_cdr curvetrack_dds curvetrack_msgs)

@@ -1,0 +1,142 @@
+// The recorder's logic without DDS: topic filters, QoS metadata both ways, and the recording
+// writer's file (schemas, channels, counts, what is on disk before close).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "config/command_line.hpp"
+#include "mcap/indexed_reader.hpp"
+#include "mcap/stream_reader.hpp"
+#include "recorder/recorder_params.hpp"
+#include "recorder/recording_writer.hpp"
+#include "recorder/topic_filter.hpp"
+#include "support/process.hpp"
+
+namespace curvetrack::recorder {
+namespace {
+
+TEST(TopicFilter, Wildcards)
+{
+  EXPECT_TRUE(wildcard_match("/uav*/sensors/*", "/uav12/sensors/imu"));
+  EXPECT_FALSE(wildcard_match("/uav*/sensors/*", "/uav1/state"));
+  EXPECT_TRUE(wildcard_match("*/diagnostics", "/uav1/diagnostics"));
+  EXPECT_TRUE(wildcard_match("/uav?/state", "/uav3/state"));
+  EXPECT_FALSE(wildcard_match("/uav?/state", "/uav33/state"));
+  EXPECT_TRUE(wildcard_match("*", ""));
+  EXPECT_FALSE(wildcard_match("/a", "/ab"));
+  EXPECT_TRUE(wildcard_match("*a*b*c", "xxaxxbxxbc"));
+}
+
+TEST(TopicFilter, NamespacesAllowDeny)
+{
+  const TopicFilter all;
+  EXPECT_TRUE(all.accepts("/clock"));
+  const TopicFilter f({"/uav1", "/"}, {}, {"*/sensors/*"});
+  EXPECT_TRUE(f.accepts("/uav1/state"));
+  EXPECT_TRUE(f.accepts("/clock"));
+  EXPECT_FALSE(f.accepts("/uav2/state"));
+  EXPECT_FALSE(f.accepts("/uav10/state")) << "a namespace is a whole path segment";
+  EXPECT_FALSE(f.accepts("/learner/status"));
+  EXPECT_FALSE(f.accepts("/uav1/sensors/imu")) << "deny wins";
+  const TopicFilter allow({}, {"/uav*/state", "/clock"}, {"/uav2/*"});
+  EXPECT_TRUE(allow.accepts("/uav1/state"));
+  EXPECT_FALSE(allow.accepts("/uav2/state"));
+  EXPECT_FALSE(allow.accepts("/uav1/control/command"));
+  EXPECT_THROW(TopicFilter({"/9x"}, {}, {}), std::invalid_argument);
+  EXPECT_THROW(TopicFilter({}, {"/a b"}, {}), std::invalid_argument);
+  EXPECT_THROW(TopicFilter({}, {}, {""}), std::invalid_argument);
+  EXPECT_EQ(split_list(" /a, /b ,,/c"), (std::vector<std::string>{"/a", "/b", "/c"}));
+}
+
+TEST(RecordingWriter, QosMetadataRoundTrips)
+{
+  for (const dds::QosPreset q : {dds::QosPreset::sensor(), dds::QosPreset::latched(), dds::QosPreset::samples()}) {
+    const auto meta = channel_metadata("rt/a/b", "T", q);
+    EXPECT_EQ(qos_from_metadata(meta), q) << q.describe();
+  }
+  EXPECT_EQ(qos_from_metadata({}), dds::QosPreset::reliable(10));
+  EXPECT_THROW(qos_from_metadata({{"reliability", "sometimes"}}), std::invalid_argument);
+  EXPECT_THROW(qos_from_metadata({{"depth", "0"}}), std::invalid_argument);
+  EXPECT_THROW(qos_from_metadata({{"depth", "ten"}}), std::invalid_argument);
+}
+
+TEST(RecordingWriter, WritesSchemasChannelsAndCountsAndFlushesByAge)
+{
+  const std::string dir = test::make_temp_dir("curvetrack-recorder");
+  const std::string file = dir + "/r.mcap";
+  {
+    RecordingWriter w(file, mcap::WriterOptions{});
+    const auto path = w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::Path",
+                                  dds::QosPreset::latched());
+    const auto imu =
+        w.add_topic("/uav1/sensors/imu", "rt/uav1/sensors/imu", "curvetrack_msgs::msg::Imu", dds::QosPreset::sensor());
+    EXPECT_EQ(w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::Path",
+                          dds::QosPreset::latched()),
+              path);
+    EXPECT_THROW(w.add_topic("/x", "rt/x", "curvetrack_msgs::msg::NoSuchType", dds::QosPreset::sensor()),
+                 std::invalid_argument);
+    const std::uint8_t payload[8] = {0, 1, 0, 0, 1, 2, 3, 4};
+    for (int k = 0; k < 5; ++k) EXPECT_TRUE(w.write(imu, payload, sizeof payload, 1000 + k, 900 + k));
+    EXPECT_TRUE(w.write(path, payload, sizeof payload, 2000, 1500));
+    EXPECT_TRUE(w.write(path, payload, sizeof payload, 1990, 1501));  // delivered later, received earlier
+    EXPECT_EQ(w.durable(), 0u) << "the open chunk is not on disk yet";
+    EXPECT_FALSE(w.flush_older_than(0, 1));
+    EXPECT_TRUE(w.flush_older_than(~0ull / 2, 1));
+    EXPECT_EQ(w.durable(), 7u);
+    // A streaming reader sees the flushed messages before close (as after a SIGKILL).
+    mcap::StreamReader r(file);
+    mcap::Message m;
+    int n = 0;
+    try {
+      while (r.next(m)) ++n;
+    } catch (const mcap::FormatError&) {
+    }
+    EXPECT_EQ(n, 7);
+    const auto counts = w.counts();
+    ASSERT_EQ(counts.size(), 2u);
+    EXPECT_EQ(counts[1].topic, "/uav1/sensors/imu");
+    EXPECT_EQ(counts[1].received, 5u);
+    EXPECT_EQ(counts[1].written, 5u);
+    w.close();
+  }
+  mcap::IndexedReader reader(file);
+  const auto& s = reader.summary();
+  ASSERT_EQ(s.channels.size(), 2u);
+  const auto& path_channel = s.channels.at(1);
+  EXPECT_EQ(path_channel.topic, "/uav1/mission/path");
+  EXPECT_EQ(path_channel.message_encoding, "cdr");
+  EXPECT_EQ(path_channel.metadata.at("durability"), "transient_local");
+  EXPECT_EQ(path_channel.metadata.at("depth"), "1");
+  EXPECT_EQ(s.schemas.at(path_channel.schema_id).name, "curvetrack_msgs::msg::Path");
+  EXPECT_EQ(s.schemas.at(path_channel.schema_id).encoding, "omgidl");
+  EXPECT_NE(s.schemas.at(path_channel.schema_id).data.find("struct PathSample"), std::string::npos);
+  EXPECT_EQ(s.statistics->message_count, 7u);
+  std::vector<std::uint64_t> path_times;
+  reader.for_each_message([&](const mcap::Message& m, const mcap::Channel& c) {
+    if (c.topic == "/uav1/mission/path") path_times.push_back(m.log_time);
+  });
+  EXPECT_EQ(path_times, (std::vector<std::uint64_t>{2000, 2000})) << "log times follow delivery order per topic";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecorderParams, FlagsOverrideAndBadListsAreInputErrors)
+{
+  RecorderFlags flags;
+  const config::CommandLine cl = flags.command_line();
+  const config::Parameters args =
+      config::parse({"-o", "x.mcap", "--deny", "*/imu,*/gnss", "-p", "chunk_size:=8192"}, RecorderParams::schema(), cl);
+  RecorderParams p = RecorderParams::from(args.values);
+  flags.apply(p);
+  EXPECT_EQ(p.output, "x.mcap");
+  EXPECT_EQ(p.deny, (std::vector<std::string>{"*/imu", "*/gnss"}));
+  EXPECT_EQ(p.chunk_size, 8192);
+  RecorderFlags bad;
+  config::parse({"--namespaces", "/ok,/9bad"}, RecorderParams::schema(), bad.command_line());
+  EXPECT_THROW(bad.apply(p), InputError);
+  EXPECT_THROW(config::parse({"-p", "chunk_size:=10"}, RecorderParams::schema(), cl), InputError);
+  EXPECT_THROW(RecorderParams::from(config::parse({"-p", "allow:=[\"/a b\"]"}, RecorderParams::schema(), cl).values),
+               InputError);
+}
+
+}  // namespace
+}  // namespace curvetrack::recorder

@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_replay SOURCES test_replay.cpp DEPS curvetrack_replay_lib curvetrack_mcap)

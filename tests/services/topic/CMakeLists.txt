@@ -1,0 +1,1 @@
+curvetrack_add_gtest(test_topic SOURCES test_topic.cpp DEPS curvetrack_topic_lib)
