@@ -4,7 +4,7 @@
   - UDP limited to the loopback interface (interface whitelist 127.0.0.1), so no discovery
     multicast leaves the host; shared memory for data between local processes.
   - Discovery through unicast initial peers on 127.0.0.1 (loopback multicast is not reliable),
-    announcing every second so processes started together match in milliseconds and a late
+    announcing every 0.5 s so processes started together match in milliseconds and a late
     joiner within about a second.
   Loaded through DomainParticipantFactory::load_XML_profiles_file and applied as the factory's
   default participant QoS (is_default_profile) — selected by default, or by
@@ -41,7 +41,8 @@
               <sec>5</sec>
             </leaseDuration>
             <leaseAnnouncement>
-              <sec>1</sec>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
             </leaseAnnouncement>
             <initialAnnouncements>
               <count>5</count>

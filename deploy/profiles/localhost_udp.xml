@@ -5,7 +5,7 @@
   process waiting on its interprocess mutexes ("owner died"); UDP has no such shared state.
   Otherwise identical to localhost.xml.
   - UDP limited to the loopback interface (interface whitelist 127.0.0.1): nothing leaves the host.
-  - Discovery through unicast initial peers on 127.0.0.1, announcing every second.
+  - Discovery through unicast initial peers on 127.0.0.1, announcing every 0.5 s.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -33,7 +33,8 @@
               <sec>5</sec>
             </leaseDuration>
             <leaseAnnouncement>
-              <sec>1</sec>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
             </leaseAnnouncement>
             <initialAnnouncements>
               <count>5</count>

@@ -232,6 +232,14 @@ TEST(Flight, LearnerRestartResumesFromItsCheckpoint)
   std::size_t before = 0;
   std::uint32_t flown = 0;
   ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty(); }, 5s));
+  // A policy the learner published just before it died may still be on its way: let the loop run
+  // 100 more steps (many DDS round trips) before reading the version the controller settled on.
+  std::size_t at_kill = 0;
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    at_kill = obs.commands_.size();
+  }
+  ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > at_kill + 100; }, 10s));
   {
     std::lock_guard<std::mutex> lock(obs.mutex());
     before = obs.commands_.size();

@@ -375,7 +375,7 @@ TEST_F(Tools, ListAndInfoShowDiscoveredEndpoints)
 {
   auto probe = start("curvetrack-dds-probe", {"talk", "--types", "Path", "--qos", "latched", "--ns", "/lst", "--stay"});
   ASSERT_TRUE(probe->wait_for_output("done", 20s)) << probe->describe();
-  auto list = start("curvetrack-topic", {"list", "--spin-time", "3"});
+  auto list = start("curvetrack-topic", {"list", "--spin-time", "6"});
   ASSERT_EQ(list->wait_for_exit(20s), std::optional<int>(0)) << list->describe();
   EXPECT_NE(list->output().find("/lst/Path [curvetrack_msgs::msg::Path] 1 publisher, 0 subscribers\n"),
             std::string::npos)

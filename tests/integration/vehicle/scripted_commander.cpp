@@ -4,11 +4,13 @@
 // the sim's seed, never on the estimate), and records sim/truth and state to CSV files.
 //
 //   curvetrack-scripted-commander [--ns NS] [--truth-csv FILE] [--state-csv FILE]
-//       [--bad-sim-commands] [--clip-at-step N] [--constant]
+//       [--bad-sim-commands] [--clip-at-step N] [--clip-steps K] [--constant]
 //
 // --bad-sim-commands: at state step 25 publishes four bad sim/commands (non-finite, unknown vehicle,
 // off the map, Frenet reset without a path), at step 50 a good RESET_POSE (episode 1, x=100, y=50).
-// --clip-at-step N: the command for step N has u_v = 40 m/s (outside any sane box).
+// --clip-at-step N: the command for step N has u_v = 40 m/s (outside any sane box); with
+//   --clip-steps K, the commands for steps N .. N+K-1 (realtime: the sim samples the latest command,
+//   so a single one can be superseded before a step uses it).
 // --constant: u = (19, 0) always (the trivial responder of the benchmark).
 // Prints "commander: ready" once its state reader matched and its command writer exists, and at
 // exit the last `diagnostics` of the sim ("commander: sim diagnostics level L name=value ...").
@@ -45,6 +47,7 @@ struct Options {
   std::string truth_csv, state_csv;
   bool bad_sim_commands = false;
   long clip_at_step = -1;
+  long clip_steps = 1;
   bool constant = false;
 };
 
@@ -68,6 +71,7 @@ Options parse(int argc, char** argv)
     else if (a == "--state-csv") o.state_csv = value();
     else if (a == "--bad-sim-commands") o.bad_sim_commands = true;
     else if (a == "--clip-at-step") o.clip_at_step = std::stol(value());
+    else if (a == "--clip-steps") o.clip_steps = std::stol(value());
     else if (a == "--constant") o.constant = true;
     else usage("unknown argument '" + a + "'");
   }
@@ -180,7 +184,8 @@ class Commander {
     // (19, 0) at s = 0: a startup timeout (the sim holds the start command) changes nothing.
     c.u_v(o_.constant ? 19.0 : 19.0 + 2.0 * std::sin(0.3 * s));
     c.u_w(o_.constant ? 0.0 : 0.15 * std::sin(0.25 * s));
-    if (o_.clip_at_step >= 0 && steps_seen_ == o_.clip_at_step) c.u_v(40.0);
+    if (o_.clip_at_step >= 0 && steps_seen_ >= o_.clip_at_step && steps_seen_ < o_.clip_at_step + o_.clip_steps)
+      c.u_v(40.0);
     c.controller("safe");
     c.episode(episode_);
     command_pub_->publish(c);

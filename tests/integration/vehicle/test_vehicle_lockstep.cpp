@@ -3,6 +3,8 @@
 // state. The estimate tracks truth; one seed gives one truth stream; bad sim commands are refused
 // and counted while the sim keeps stepping; bad parameters exit 2 before any DDS entity.
 #include <gtest/gtest.h>
+
+#include <regex>
 #include <signal.h>
 
 #include <cmath>
@@ -235,7 +237,10 @@ TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
 {
   // Realtime for 2.5 s of wall time, so the 1 Hz diagnostics are published while the sim runs
   // (the realtime sim does not wait for peers; the commander counts its own steps).
-  ChildProcess commander({bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--bad-sim-commands", "--clip-at-step", "10"});
+  // Realtime: the sim flies the latest command at each step, so out-of-box commands go out for
+  // 25 steps (0.5 s) — enough that some step uses one however the two processes interleave.
+  ChildProcess commander({bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--bad-sim-commands", "--clip-at-step",
+                          "10", "--clip-steps", "25"});
   ChildProcess sim({bin("curvetrack-sim"), "--ns", "/uav1", "-p", "mode:=realtime", "-p", "publish_state:=true", "-p",
                     "duration:=2.5"});
   ASSERT_EQ(sim.wait_for_exit(30s), std::optional<int>(0)) << sim.describe();
@@ -243,8 +248,8 @@ TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
   ASSERT_EQ(commander.wait_for_exit(10s), std::optional<int>(0)) << commander.describe();
   const std::string out = commander.output();
   EXPECT_NE(out.find("sim diagnostics level 1"), std::string::npos) << "WARN after a clipped command\n" << out;
-  EXPECT_NE(out.find(" clipped_commands=1"), std::string::npos) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex(" clipped_commands=[1-9]"))) << out;
   EXPECT_NE(out.find(" rejected_sim_commands=4"), std::string::npos) << out;
   EXPECT_NE(out.find(" resets=1"), std::string::npos) << out;
-  EXPECT_NE(sim.output().find("clipped_commands: 1"), std::string::npos) << sim.output();
+  EXPECT_TRUE(std::regex_search(sim.output(), std::regex("clipped_commands: [1-9]"))) << sim.output();
 }
