@@ -249,6 +249,18 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     ++counters_.old_states;
     return std::nullopt;
   }
+  // VehicleState.status: 2 INITIALIZING (no fix yet: zeros), 3 FAILED. Such a state must not
+  // anchor the VTP or enter an IRL sample; it is answered with the safe command, stamped for it,
+  // so a lockstep sim keeps stepping while the estimator starts.
+  if (m.status() == 2 || m.status() == 3) {
+    ++counters_.unusable_states;
+    last_stamp_ns_ = t_ns;
+    close_interval(interval_open_);
+    StepOutput out;
+    out.command = make_safe(t_ns);
+    out.has_tracking = false;
+    return out;
+  }
   last_state_ = m;
   last_stamp_ns_ = t_ns;
   have_state_ = true;

@@ -52,6 +52,7 @@ const char* to_string(PolicyDecision d);
 struct StepOutput {
   curvetrack_msgs::msg::ControlCommand command;
   curvetrack_msgs::msg::TrackingStatus tracking;
+  bool has_tracking = true;  // false for the safe answer to an unusable state: nothing to report
   std::optional<curvetrack_msgs::msg::IrlSample> sample;
 };
 
@@ -63,6 +64,7 @@ struct ControllerCounters {
   std::int64_t duplicate_policies = 0;
   std::int64_t rejected_states = 0;       // non-finite fields
   std::int64_t old_states = 0;            // not newer than the last, or before the episode start
+  std::int64_t unusable_states = 0;       // estimator status INITIALIZING or FAILED: answered with the safe command
   std::int64_t states_without_path = 0;
   std::int64_t stale_state = 0;           // safe commands issued
   std::int64_t clipped_commands = 0;      // commands clamped into the box (a defect: should stay 0)

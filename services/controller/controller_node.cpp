@@ -68,7 +68,7 @@ ControllerNode::~ControllerNode()
 void ControllerNode::publish(const StepOutput& out)
 {
   command_pub_->publish(out.command);
-  tracking_pub_->publish(out.tracking);
+  if (out.has_tracking) tracking_pub_->publish(out.tracking);
   if (out.sample) sample_pub_->publish(*out.sample);
 }
 
@@ -86,6 +86,7 @@ void ControllerNode::sync_counters()
   diagnostics_.counter("rejected_policies") = c.rejected_policies;
   diagnostics_.counter("rejected_states") = c.rejected_states;
   diagnostics_.counter("old_states") = c.old_states;
+  diagnostics_.counter("unusable_states") = c.unusable_states;
   diagnostics_.counter("stale_state") = c.stale_state;
   diagnostics_.counter("clipped_commands") = c.clipped_commands;
   diagnostics_.counter("nonfinite_commands") = c.nonfinite_commands;

@@ -145,6 +145,29 @@ TEST(OnboardController, CommandOnThePathIsTheFeedForwardInsideTheBox)
   EXPECT_EQ(c.counters().old_states, 1);
 }
 
+TEST(OnboardController, InitializingStatesGetTheSafeCommandAndDoNotAnchorTheVtp)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  // The estimator's first states, before a GNSS fix: zeros, status INITIALIZING.
+  msg::VehicleState init = state(0.0, 0.0, 0.0, 0.0);
+  init.status(2);
+  auto out = c.on_state(init);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_TRUE(out->command.safe_mode());
+  EXPECT_FALSE(out->has_tracking);
+  EXPECT_EQ(time::from_idl(out->command.state_stamp()), 0);  // answers that step (lockstep)
+  EXPECT_EQ(c.counters().unusable_states, 1);
+  // The first usable state anchors the VTP at its own nearest point, far along the path.
+  const path::PathPoint p = training_path().at(1500.0);
+  out = c.on_state(state(0.02, p.x, p.y, p.psi));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_FALSE(out->command.safe_mode());
+  EXPECT_TRUE(out->has_tracking);
+  EXPECT_NEAR(out->tracking.s(), 1500.0, 1.0);
+  EXPECT_NEAR(out->tracking.y_e(), 0.0, 1e-3);
+}
+
 TEST(OnboardController, RefusesABadPathAndKeepsTheOld)
 {
   controller::OnboardController c(params());
