@@ -123,14 +123,18 @@ int LearnerNode::run()
       publish_policy();
       phase = "collecting";
     }
-    // Samples: the episode bookkeeping sees every one; the learner keeps the on-policy ones.
-    while (!samples_.empty()) {
-      auto [vehicle, sample] = samples_.front();
-      samples_.pop_front();
-      if (params_.training) scheduler_.on_sample(vehicle, sample);
-      learner_.add_sample(sample);
-    }
-    while (learner_.batch_ready()) {
+    // Samples: the episode bookkeeping sees every one; the learner keeps the on-policy ones. A full
+    // batch is evaluated before the next sample is offered, so which samples enter a batch depends
+    // only on their order, not on how many were queued at once (a replayed burst would otherwise
+    // have its next-version samples dropped as off-policy before the update that makes them current).
+    for (;;) {
+      while (!samples_.empty() && !learner_.batch_ready()) {
+        auto [vehicle, sample] = samples_.front();
+        samples_.pop_front();
+        if (params_.training) scheduler_.on_sample(vehicle, sample);
+        learner_.add_sample(sample);
+      }
+      if (!learner_.batch_ready()) break;
       phase = "updating";
       const UpdateOutcome o = learner_.update();
       if (!o.accepted) {
