@@ -205,14 +205,14 @@ std::optional<StepOutput> OnboardController::recompute()
   return step(last_state_, true);
 }
 
-msg::ControlCommand OnboardController::make_safe(std::int64_t now_ns)
+msg::ControlCommand OnboardController::make_safe(std::int64_t now_ns, const char* label)
 {
   msg::ControlCommand c;
   time::to_idl(now_ns, c.header().stamp());
   time::to_idl(now_ns, c.state_stamp());
   c.u_v(std::clamp(v_d_, box_.v_min, box_.v_max));
   c.u_w(0.0);
-  c.controller("safe");
+  c.controller(label);
   c.policy_version(policy_version());
   c.episode(episode_);
   c.safe_mode(true);
@@ -257,7 +257,8 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     last_stamp_ns_ = t_ns;
     close_interval(interval_open_);
     StepOutput out;
-    out.command = make_safe(t_ns);
+    // Labelled apart from the stale-state "safe" command: this one is expected at start-up.
+    out.command = make_safe(t_ns, m.status() == 2 ? "initializing" : "failed");
     out.has_tracking = false;
     return out;
   }

@@ -108,7 +108,7 @@ class OnboardController {
   void rebuild_controller();
   void restart_vtp(double s0, double t0);
   void close_interval(bool count_drop);
-  curvetrack_msgs::msg::ControlCommand make_safe(std::int64_t now_ns);
+  curvetrack_msgs::msg::ControlCommand make_safe(std::int64_t now_ns, const char* label = "safe");
 
   ControllerParams params_;
   control::CostWeights cost_;  // baselines' cost rate and the initial policy's cost

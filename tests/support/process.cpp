@@ -89,9 +89,14 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::map<std::string, 
 ChildProcess::~ChildProcess()
 {
   if (pid_ > 0 && running()) {
-    ::kill(-pid_, SIGKILL);
-    int status = 0;
-    waitpid(pid_, &status, 0);
+    // SIGTERM first: a service then deletes its DDS participant and frees its shared-memory
+    // segments; a SIGKILLed one can leave a segment locked for the next test on that domain.
+    ::kill(-pid_, SIGTERM);
+    if (!wait_for_exit(std::chrono::milliseconds(3000))) {
+      ::kill(-pid_, SIGKILL);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+    }
   }
   // The captured output lived only for this test's failure messages.
   std::remove(stdout_path_.c_str());

@@ -25,7 +25,7 @@ class ChildProcess {
   // Starts argv[0] (a path) with the current environment plus extra_env; ROS_DOMAIN_ID is set to
   // test_domain_id() unless extra_env sets it. The child leads its own process group.
   explicit ChildProcess(std::vector<std::string> argv, std::map<std::string, std::string> extra_env = {});
-  ~ChildProcess();  // SIGKILLs the process group if still running
+  ~ChildProcess();  // SIGTERM to the process group if still running, SIGKILL after 3 s
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 

@@ -99,7 +99,9 @@ TEST(Flight, FixedWingWithEstimatorTracksTheTrainingPath)
   const auto& last = obs.tracking_.back();
   EXPECT_LT(std::abs(last.y_e()), 5.0) << "after " << obs.seconds(last.header().stamp()) << " s";
   for (const auto& c : obs.commands_) {
-    EXPECT_FALSE(c.safe) << "safe command at " << c.state_stamp;
+    // Only while the estimator initialises (before its first GNSS fix) may the command be safe.
+    if (c.controller == "initializing") EXPECT_LT(c.state_stamp, 1.0);
+    else EXPECT_FALSE(c.safe) << "safe command at " << c.state_stamp;
     EXPECT_TRUE(c.u_v >= 14.0 && c.u_v <= 24.0 && std::abs(c.u_w) <= 0.6);
   }
   stop(ctrl);
@@ -286,6 +288,7 @@ TEST(Flight, EstimatorLossGivesTheSafeCommandWithinTheTimeout)
     std::lock_guard<std::mutex> lock(obs.mutex());
     double last_normal = 0.0, first_safe = -1.0;
     for (const auto& c : obs.commands_) {
+      if (c.controller == "initializing") continue;  // the estimator's start-up, before its first fix
       if (!c.safe) last_normal = c.state_stamp;
       else if (first_safe < 0) first_safe = c.state_stamp;
     }

@@ -280,7 +280,11 @@ TEST_F(Tools, RecorderMatchesWriterQosAndFindsNamespacesAtRuntime)
 TEST_F(Tools, SigkilledRecordingIsReadableAndRecovers)
 {
   const std::string file = dir_ + "/killed.mcap";
-  auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", "/kill", "-p", "max_chunk_duration:=0.05"});
+  // UDP only for the process that gets SIGKILLed: dying inside a Fast DDS shared-memory mutex
+  // would stall later users of that segment (see docs/deployment.md).
+  auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", "/kill", "-p", "max_chunk_duration:=0.05",
+                                                "--dds-profile",
+                                                std::string(CURVETRACK_SOURCE_DIR) + "/deploy/profiles/localhost_udp.xml"});
   ASSERT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
   auto probe = start("curvetrack-dds-probe", {"talk", "--types", "Path,Imu,VehicleState", "--qos", "reliable", "--ns",
                                               "/kill", "--count", "7", "--wait-subscribers", "1", "--timeout-ms",

@@ -155,6 +155,7 @@ TEST(OnboardController, InitializingStatesGetTheSafeCommandAndDoNotAnchorTheVtp)
   auto out = c.on_state(init);
   ASSERT_TRUE(out.has_value());
   EXPECT_TRUE(out->command.safe_mode());
+  EXPECT_EQ(out->command.controller(), "initializing");
   EXPECT_FALSE(out->has_tracking);
   EXPECT_EQ(time::from_idl(out->command.state_stamp()), 0);  // answers that step (lockstep)
   EXPECT_EQ(c.counters().unusable_states, 1);
