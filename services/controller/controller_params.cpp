@@ -1,23 +1,9 @@
 #include "controller/controller_params.hpp"
 
-#include <filesystem>
 
 #include "control/critic_basis.hpp"
 
 namespace curvetrack::controller {
-
-namespace {
-std::string resolve_file(const config::ParameterSet& p, const std::string& key)
-{
-  const std::string& value = p.get_string(key);
-  if (value.empty()) return value;
-  std::filesystem::path file(value);
-  const config::Origin& origin = p.origin(key);
-  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
-    file = std::filesystem::path(origin.file).parent_path() / file;
-  return file.lexically_normal().string();
-}
-}  // namespace
 
 config::Schema ControllerParams::schema()
 {
@@ -43,7 +29,7 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
 {
   ControllerParams c;
   c.kind = p.get_string("kind");
-  c.policy_file = resolve_file(p, "policy_file");
+  c.policy_file = p.get_path("policy_file");
   c.basis = p.get_string("basis");
   c.basis_params = p.get_double_list("basis_params");
   try {

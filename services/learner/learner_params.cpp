@@ -1,24 +1,10 @@
 #include "learner/learner_params.hpp"
 
-#include <filesystem>
 
 #include "control/critic_basis.hpp"
 #include "names/names.hpp"
 
 namespace curvetrack::learner {
-
-namespace {
-std::string resolve_file(const config::ParameterSet& p, const std::string& key)
-{
-  const std::string& value = p.get_string(key);
-  if (value.empty()) return value;
-  std::filesystem::path file(value);
-  const config::Origin& origin = p.origin(key);
-  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
-    file = std::filesystem::path(origin.file).parent_path() / file;
-  return file.lexically_normal().string();
-}
-}  // namespace
 
 config::Schema LearnerParams::schema()
 {
@@ -74,7 +60,7 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
   } catch (const std::exception& e) {
     throw p.error("basis", e.what());
   }
-  l.initial_policy_file = resolve_file(p, "initial_policy_file");
+  l.initial_policy_file = p.get_path("initial_policy_file");
   l.rule = learning::parse_update_rule(p.get_string("rule"));
   l.gradient.alpha = p.get_double("alpha");
   l.gradient.passes = static_cast<int>(p.get_int("passes"));
@@ -93,8 +79,8 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
   l.max_refused = static_cast<int>(p.get_int("max_refused"));
   l.q_diag = p.get_double_list("q_diag");
   l.r_diag = p.get_double_list("r_diag");
-  l.output_policy = resolve_file(p, "output_policy");
-  l.checkpoint_file = resolve_file(p, "checkpoint_file");
+  l.output_policy = p.get_path("output_policy");
+  l.checkpoint_file = p.get_path("checkpoint_file");
   l.resume = p.get_bool("resume");
   l.training = p.get_bool("training");
   l.episode_duration = p.get_double("episode_duration");

@@ -1,19 +1,7 @@
 #include "mission_planner/mission_planner_params.hpp"
 
-#include <filesystem>
 
 namespace curvetrack::mission_planner {
-
-std::string resolve_file_parameter(const config::ParameterSet& p, const std::string& key)
-{
-  const std::string& value = p.get_string(key);
-  if (value.empty()) return value;
-  std::filesystem::path file(value);
-  const config::Origin& origin = p.origin(key);
-  if (file.is_relative() && !origin.file.empty() && origin.file != config::kCommandLine)
-    file = std::filesystem::path(origin.file).parent_path() / file;
-  return file.lexically_normal().string();
-}
 
 config::Schema MissionPlannerParams::schema()
 {
@@ -30,7 +18,7 @@ config::Schema MissionPlannerParams::schema()
 MissionPlannerParams MissionPlannerParams::from(const config::ParameterSet& p)
 {
   MissionPlannerParams out;
-  out.path_file = resolve_file_parameter(p, "path_file");
+  out.path_file = p.get_path("path_file");
   if (out.path_file.empty()) throw p.error("path_file", "a path file is required (-p path_file:=deploy/paths/training.yaml)");
   out.v_d = p.get_double("v_d");
   out.box.v_min = p.get_double("box.v_min");

@@ -9,10 +9,6 @@
 
 namespace curvetrack::mission_planner {
 
-// Resolves a file parameter: relative paths are taken relative to the params file that set them
-// (so launch files stay relocatable), else to the working directory.
-std::string resolve_file_parameter(const config::ParameterSet& p, const std::string& key);
-
 struct MissionPlannerParams {
   std::string path_file;       // a path file (deploy/paths/*.yaml), resolved
   double v_d = 0.0;            // VTP speed; 0: the path file's v_d
