@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -51,33 +52,24 @@ std::vector<std::string> all_type_names()
   return out;
 }
 
-// The CDR payload a reader receives for msg: what the DataWriter serialises, zero-padded to a
-// multiple of 4 bytes (RTPS pads serialized data in its submessages, and Fast DDS hands readers
-// the padded length).
-template <class Msg>
-std::vector<std::uint8_t> payload_of(const Msg& msg)
+// Per topic of namespace ns: does a recorded CDR payload decode to the probe's k-th sample?
+// Decoded, not compared byte for byte: fastcdr leaves alignment gaps (e.g. after a string,
+// before a double) unwritten, so those bytes are whatever the writer's buffer held.
+std::map<std::string, std::function<bool(const std::vector<std::uint8_t>&, std::uint32_t)>> sample_checks(
+    const std::string& ns, std::uint32_t seed)
 {
-  typename dds::MessageTraits<Msg>::PubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(const_cast<Msg*>(&msg))() + 4);
-  EXPECT_TRUE(type.serialize(const_cast<Msg*>(&msg), &payload));
-  std::vector<std::uint8_t> bytes(payload.data, payload.data + payload.length);
-  bytes.resize((bytes.size() + 3) / 4 * 4, 0);
-  return bytes;
-}
-
-// Expected per-topic payload CRC (of the payloads concatenated in order) of the probe's samples.
-std::map<std::string, std::uint32_t> expected_crcs(const std::string& ns, std::uint32_t seed, int count)
-{
-  std::map<std::string, std::uint32_t> out;
+  std::map<std::string, std::function<bool(const std::vector<std::uint8_t>&, std::uint32_t)>> out;
   dds::for_each_message_type([&](auto tag) {
     using Msg = typename decltype(tag)::type;
     const std::string name = dds::MessageTraits<Msg>::kTypeName;
-    mcap::Crc32 crc;
-    for (int k = 0; k < count; ++k) {
-      const auto bytes = payload_of(curvetrack::test::make_sample<Msg>(seed + static_cast<std::uint32_t>(k)));
-      crc.update(bytes.data(), bytes.size());
-    }
-    out[ns + "/" + name.substr(name.rfind("::") + 2)] = crc.value();
+    out[ns + "/" + name.substr(name.rfind("::") + 2)] = [seed](const std::vector<std::uint8_t>& bytes, std::uint32_t k) {
+      eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+      std::copy(bytes.begin(), bytes.end(), payload.data);
+      payload.length = static_cast<std::uint32_t>(bytes.size());
+      Msg msg;
+      typename dds::MessageTraits<Msg>::PubSubType type;
+      return type.deserialize(&payload, &msg) && msg == curvetrack::test::make_sample<Msg>(seed + k);
+    };
   });
   return out;
 }
@@ -135,9 +127,19 @@ class Tools : public ::testing::Test {
     const std::string file = dir_ + "/" + name;
     auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", ns});
     EXPECT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
+    // The probe publishes (volatile) only once the recorder's readers report the match: each side
+    // sees matching on its own.
+    const std::string go = file + ".go";
     auto probe = start("curvetrack-dds-probe", {"talk", "--types", "all", "--qos", "reliable", "--ns", ns, "--seed",
                                                 std::to_string(seed), "--count", std::to_string(count),
-                                                "--wait-subscribers", "1", "--timeout-ms", "30000", "--stay"});
+                                                "--wait-subscribers", "1", "--go-file", go, "--timeout-ms", "30000",
+                                                "--stay"});
+    curvetrack::dds::for_each_message_type([&](auto tag) {
+      const std::string type = curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kTypeName;
+      const std::string topic = ns + "/" + type.substr(type.rfind("::") + 2);
+      EXPECT_TRUE(recorder->wait_for_output("matched " + topic + " publishers 1", 40s)) << recorder->describe();
+    });
+    std::ofstream(go) << "go\n";
     EXPECT_TRUE(probe->wait_for_output("done", 40s)) << probe->describe() << recorder->describe();
     const std::string total = std::to_string(16 * count);
     EXPECT_TRUE(recorder->wait_for_output("received " + total + " written " + total + "\n", 20s))
@@ -158,7 +160,7 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
 {
   const int count = 4;
   const std::string file = record_probe("probe.mcap", "/rec", 21, count);
-  const auto crcs = expected_crcs("/rec", 21, count);
+  const auto checks = sample_checks("/rec", 21);
 
   // Our indexed reader: 16 channels with omgidl schemas, cdr, QoS metadata, the exact payloads.
   mcap::IndexedReader reader(file);
@@ -180,13 +182,16 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
     EXPECT_EQ(channel.metadata.at("dds_topic"), "rt" + channel.topic);
     EXPECT_EQ(s.statistics->channel_message_counts.at(id), static_cast<std::uint64_t>(count)) << channel.topic;
   }
-  std::map<std::string, mcap::Crc32> got;
+  std::map<std::string, mcap::Crc32> got;  // of the bytes on file: the independent reader must agree
+  std::map<std::string, std::uint32_t> seen;
   reader.for_each_message([&](const mcap::Message& m, const mcap::Channel& c) {
     got[c.topic].update(m.data.data(), m.data.size());
+    const std::uint32_t k = seen[c.topic]++;
+    EXPECT_TRUE(checks.at(c.topic)(m.data, k)) << c.topic << " message " << k << " is not the published sample";
     EXPECT_GE(m.log_time, m.publish_time) << "log time is the receive time, publish time the source timestamp";
     EXPECT_GT(m.publish_time, 0u);
   });
-  for (const auto& [topic, crc] : crcs) EXPECT_EQ(got[topic].value(), crc) << topic;
+  for (const auto& [topic, check] : checks) EXPECT_EQ(seen[topic], static_cast<std::uint32_t>(count)) << topic;
 
   // The independent reader (@mcap/core): indexed and streaming.
   if (const std::string why = missing_independent_reader(); !why.empty()) {
@@ -207,7 +212,7 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
     EXPECT_NE(indexed.find(channel), std::string::npos) << channel << "\n" << r.out;
     EXPECT_NE(stream.find(channel), std::string::npos) << channel << "\n" << r.out;
     const std::string tally = "\"" + topic + "\":{\"count\":" + std::to_string(count) +
-                              ",\"payloadCrc\":" + std::to_string(crcs.at(topic)) + "}";
+                              ",\"payloadCrc\":" + std::to_string(got[topic].value()) + "}";
     EXPECT_NE(indexed.find(tally), std::string::npos) << tally << "\n" << r.out;
     EXPECT_NE(stream.find(tally), std::string::npos) << tally << "\n" << r.out;
     EXPECT_NE(indexed.find("\"" + topic + "\":" + std::to_string(count)), std::string::npos)
@@ -249,15 +254,22 @@ TEST_F(Tools, RecorderMatchesWriterQosAndFindsNamespacesAtRuntime)
   ASSERT_TRUE(latched->wait_for_output("done", 20s)) << latched->describe();
   auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", "/va,/vb", "--deny", "*/Path"});
   ASSERT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
+  // Each side sees the match on its own: the talkers publish (volatile) only once the recorder
+  // reports its reader matched, or their samples could go to a reader that does not know them yet.
+  const std::string go_va = dir_ + "/go_va", go_vb = dir_ + "/go_vb";
   auto va = start("curvetrack-dds-probe", {"talk", "--types", "Imu", "--qos", "sensor", "--ns", "/va", "--count", "3",
-                                           "--wait-subscribers", "1", "--timeout-ms", "30000", "--stay"});
+                                           "--wait-subscribers", "1", "--go-file", go_va, "--timeout-ms", "30000", "--stay"});
+  ASSERT_TRUE(recorder->wait_for_output("matched /va/Imu publishers 1", 40s)) << recorder->describe();
+  std::ofstream(go_va) << "go\n";
   ASSERT_TRUE(va->wait_for_output("done", 40s)) << va->describe() << recorder->describe();
   // Denied by name, and outside the chosen namespaces: never subscribed.
   auto denied = start("curvetrack-dds-probe", {"talk", "--types", "Path", "--qos", "latched", "--ns", "/va", "--stay"});
   auto outside = start("curvetrack-dds-probe", {"talk", "--types", "Imu", "--qos", "sensor", "--ns", "/vc", "--stay"});
   // A vehicle that appears later.
   auto vb = start("curvetrack-dds-probe", {"talk", "--types", "Imu", "--qos", "sensor", "--ns", "/vb", "--count", "2",
-                                           "--wait-subscribers", "1", "--timeout-ms", "30000", "--stay"});
+                                           "--wait-subscribers", "1", "--go-file", go_vb, "--timeout-ms", "30000", "--stay"});
+  ASSERT_TRUE(recorder->wait_for_output("matched /vb/Imu publishers 1", 40s)) << recorder->describe();
+  std::ofstream(go_vb) << "go\n";
   ASSERT_TRUE(vb->wait_for_output("done", 40s)) << vb->describe() << recorder->describe();
   ASSERT_TRUE(denied->wait_for_output("done", 20s) && outside->wait_for_output("done", 20s));
   ASSERT_TRUE(recorder->wait_for_output("received 6 written 6\n", 20s)) << recorder->describe();
