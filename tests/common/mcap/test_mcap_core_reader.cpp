@@ -6,9 +6,6 @@
 // not installed (install: `cd tests/tools && npm ci`).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 
 #include "mcap/crc32.hpp"
@@ -16,41 +13,17 @@
 #include "mcap/recover.hpp"
 #include "mcap/stream_reader.hpp"
 #include "mcap_test_util.hpp"
+#include "support/command.hpp"
 
 namespace curvetrack::mcap {
 namespace {
 
 using test::Expected;
 using test::TempDir;
+using curvetrack::test::CommandResult;
 
-const std::string kToolsDir = std::string(CURVETRACK_SOURCE_DIR) + "/tests/tools";
-
-struct CommandResult {
-  int status = -1;
-  std::string out;
-};
-
-CommandResult run(const std::string& command)
-{
-  CommandResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-// Why the independent reader cannot run here, or "" if it can.
-std::string missing_reader()
-{
-  if (run("command -v node >/dev/null 2>&1").status != 0) return "node is not installed";
-  if (!std::filesystem::exists(kToolsDir + "/node_modules/@mcap/core/package.json"))
-    return "@mcap/core is not installed: run `npm ci` in tests/tools";
-  return "";
-}
+const std::string kToolsDir = curvetrack::test::tools_dir();
+CommandResult run(const std::string& command) { return curvetrack::test::run_command(command); }
 
 std::string quote(const std::string& s)
 {
@@ -106,7 +79,7 @@ CommandResult check(const std::string& file) { return run("node " + kToolsDir + 
 
 TEST(McapCoreReader, OpensOurRecordingsAndSeesWhatWasWritten)
 {
-  const std::string missing = missing_reader();
+  const std::string missing = curvetrack::test::missing_independent_mcap_reader();
   if (!missing.empty()) GTEST_SKIP() << "independent MCAP reader unavailable: " << missing;
   TempDir dir("mcap_core");
   for (const std::uint64_t chunk_size : {1024ull, 1ull << 20}) {
@@ -123,7 +96,7 @@ TEST(McapCoreReader, OpensOurRecordingsAndSeesWhatWasWritten)
 
 TEST(McapCoreReader, OpensARecoveredRecording)
 {
-  const std::string missing = missing_reader();
+  const std::string missing = curvetrack::test::missing_independent_mcap_reader();
   if (!missing.empty()) GTEST_SKIP() << "independent MCAP reader unavailable: " << missing;
   TempDir dir("mcap_core_recovered");
   WriterOptions options;
@@ -145,7 +118,7 @@ TEST(McapCoreReader, OpensARecoveredRecording)
 
 TEST(McapCoreReader, OurReadersAcceptFilesFromMcapCoresWriter)
 {
-  const std::string missing = missing_reader();
+  const std::string missing = curvetrack::test::missing_independent_mcap_reader();
   if (!missing.empty()) GTEST_SKIP() << "independent MCAP writer unavailable: " << missing;
   TempDir dir("mcap_core_writer");
   const auto file = dir.file("foreign.mcap");

@@ -23,6 +23,7 @@
 #include "mcap/format_error.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
+#include "support/command.hpp"
 #include "support/process.hpp"
 #include "support/sample_messages.hpp"
 
@@ -83,33 +84,10 @@ std::map<std::string, std::vector<std::vector<std::uint8_t>>> payloads(const std
   return out;
 }
 
-struct CommandResult {
-  int status = -1;
-  std::string out;
-};
+using curvetrack::test::CommandResult;
+using curvetrack::test::run_command;
 
-CommandResult run_command(const std::string& command)
-{
-  CommandResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-const std::string kToolsDir = std::string(CURVETRACK_SOURCE_DIR) + "/tests/tools";
-
-std::string missing_independent_reader()
-{
-  if (run_command("command -v node >/dev/null 2>&1").status != 0) return "node is not installed";
-  if (!std::filesystem::exists(kToolsDir + "/node_modules/@mcap/core/package.json"))
-    return "@mcap/core is not installed: run `npm ci` in tests/tools";
-  return "";
-}
+const std::string kToolsDir = curvetrack::test::tools_dir();
 
 class Tools : public ::testing::Test {
  protected:
@@ -194,7 +172,7 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
   for (const auto& [topic, check] : checks) EXPECT_EQ(seen[topic], static_cast<std::uint32_t>(count)) << topic;
 
   // The independent reader (@mcap/core): indexed and streaming.
-  if (const std::string why = missing_independent_reader(); !why.empty()) {
+  if (const std::string why = curvetrack::test::missing_independent_mcap_reader(); !why.empty()) {
     GTEST_SKIP() << "independent MCAP reader not available: " << why;
   }
   const CommandResult r = run_command("node " + kToolsDir + "/mcap_check.mjs '" + file + "'");
@@ -327,7 +305,7 @@ TEST_F(Tools, SigkilledRecordingIsReadableAndRecovers)
   EXPECT_EQ(summary.statistics->message_count, 21u);
   EXPECT_EQ(summary.channels.size(), 3u);
   EXPECT_EQ(mcap::verify(file), 21u);
-  if (missing_independent_reader().empty()) {
+  if (curvetrack::test::missing_independent_mcap_reader().empty()) {
     const CommandResult r = run_command("node " + kToolsDir + "/mcap_check.mjs '" + file + "'");
     EXPECT_EQ(r.status, 0) << r.out;
     EXPECT_NE(r.out.find("\"statisticsMessageCount\":21"), std::string::npos) << r.out;

@@ -2,32 +2,16 @@
 // cut or corrupt one.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 
 #include "mcap_test_util.hpp"
+#include "support/command.hpp"
 
 namespace curvetrack::mcap {
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-CommandResult info(const std::string& args)
+curvetrack::test::CommandResult info(const std::string& args)
 {
-  CommandResult r;
-  const std::string command = std::string(CURVETRACK_BIN_DIR) + "/curvetrack-mcap-info " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return curvetrack::test::run_command(std::string(CURVETRACK_BIN_DIR) + "/curvetrack-mcap-info " + args + " 2>&1");
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
