@@ -108,8 +108,9 @@ class Commander {
   void start()
   {
     // The sim waits for this writer before stepping: create it once our readers see their writers.
-    state_sub_->wait_for_publishers(1, 30s);
-    if (truth_sub_) truth_sub_->wait_for_publishers(1, 30s);
+    // In short waits, so SIGTERM ends a commander whose sim never showed up.
+    for (int i = 0; i < 300 && !dds::Shutdown::requested() && !state_sub_->wait_for_publishers(1, 100ms);) ++i;
+    for (int i = 0; truth_sub_ && i < 300 && !dds::Shutdown::requested() && !truth_sub_->wait_for_publishers(1, 100ms);) ++i;
     std::this_thread::sleep_for(200ms);  // let the writers' side of discovery catch up
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -235,14 +235,14 @@ TEST(VehicleLockstep, SimWaitingForPeersStopsCleanlyOnSigtermAndPrintsItsSummary
 
 TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
 {
-  // Realtime for 2.5 s of wall time, so the 1 Hz diagnostics are published while the sim runs
+  // Realtime for 6 s of wall time (slack for discovery on a loaded machine), so the 1 Hz diagnostics are published while the sim runs
   // (the realtime sim does not wait for peers; the commander counts its own steps).
   // Realtime: the sim flies the latest command at each step, so out-of-box commands go out for
   // 25 steps (0.5 s) — enough that some step uses one however the two processes interleave.
   ChildProcess commander({bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--bad-sim-commands", "--clip-at-step",
                           "10", "--clip-steps", "25"});
   ChildProcess sim({bin("curvetrack-sim"), "--ns", "/uav1", "-p", "mode:=realtime", "-p", "publish_state:=true", "-p",
-                    "duration:=2.5"});
+                    "duration:=6"});
   ASSERT_EQ(sim.wait_for_exit(30s), std::optional<int>(0)) << sim.describe();
   commander.signal(SIGTERM);
   ASSERT_EQ(commander.wait_for_exit(10s), std::optional<int>(0)) << commander.describe();
