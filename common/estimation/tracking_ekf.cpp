@@ -40,6 +40,7 @@ void EkfParams::validate() const
   positive(gnss_timeout, "gnss_timeout");
   positive(failed_position_std, "failed_position_std");
   require(max_consecutive_gnss_rejections >= 1, "max_consecutive_gnss_rejections", "must be >= 1");
+  require(max_consecutive_imu_rejections >= 1, "max_consecutive_imu_rejections", "must be >= 1");
 }
 
 double air_heading_offset(double roll, double pitch)
@@ -267,24 +268,51 @@ TrackingEkf::Fuse TrackingEkf::fuse_gnss(FilterState& s, const GnssMeasurement& 
   return position_ok && velocity_ok ? Fuse::kAccepted : Fuse::kOutlier;
 }
 
+TrackingEkf::Fuse TrackingEkf::fuse_imu(FilterState& s, const ImuMeasurement& m) const
+{
+  // Heading and yaw rate are two 1-dof updates, each gated on its own innovation: a rejected
+  // channel does not keep the other from being fused. The sample counts as an outlier if either
+  // was gated out, and so does the recovery: the channels are coupled through psi' = psi_rate
+  // (a stale rate drives the heading prediction off, and the heading update then fails too), so
+  // a run of samples with either channel failing restarts both. Restarting only the rate would
+  // not do: once the rate is accepted again the heading error stays frozen against the heading's
+  // small variance (a 0.8 rad/s step at q_yaw_rate 0.2 left it 0.06 rad off, for good). Restarting a
+  // channel that was fine costs nothing: both are measured directly, with no bias states.
+  const double sh = std::max(m.heading_std, params_.min_heading_std);
+  const double sr = std::max(m.yaw_rate_std, params_.min_yaw_rate_std);
+  Eigen::Matrix<double, 1, kStateSize> H = Eigen::Matrix<double, 1, kStateSize>::Zero();
+  H(0, kPsi) = 1;
+  const bool heading_ok = update<1>(s, Eigen::Matrix<double, 1, 1>(wrap_angle(m.heading - s.x(kPsi))), H,
+                                    Eigen::Matrix<double, 1, 1>(sh * sh));
+  H.setZero();
+  H(0, kPsiRate) = 1;
+  const bool rate_ok = update<1>(s, Eigen::Matrix<double, 1, 1>(m.yaw_rate - s.x(kPsiRate)), H,
+                                 Eigen::Matrix<double, 1, 1>(sr * sr));
+  s.air_heading_offset = air_heading_offset(m.roll, m.pitch);
+  if (heading_ok && rate_ok) {
+    s.consecutive_imu_rejections = 0;
+    return Fuse::kAccepted;
+  }
+  if (++s.consecutive_imu_rejections < params_.max_consecutive_imu_rejections) return Fuse::kOutlier;
+  // The filter lost the manoeuvre: restart heading and yaw rate at the sample (uncorrelated
+  // with the rest, at the measurement's variance), keep position, airspeed and wind.
+  s.x(kPsi) = wrap_angle(m.heading);
+  s.x(kPsiRate) = m.yaw_rate;
+  for (int i : {kPsi, kPsiRate}) {
+    s.P.row(i).setZero();
+    s.P.col(i).setZero();
+  }
+  s.P(kPsi, kPsi) = sh * sh;
+  s.P(kPsiRate, kPsiRate) = sr * sr;
+  s.consecutive_imu_rejections = 0;
+  return Fuse::kReinitialised;
+}
+
 TrackingEkf::Fuse TrackingEkf::fuse(FilterState& s, const Measurement& m) const
 {
   predict(s, stamp_of(m));
   if (const auto* g = std::get_if<GnssMeasurement>(&m)) return fuse_gnss(s, *g);
-  if (const auto* imu = std::get_if<ImuMeasurement>(&m)) {
-    Eigen::Matrix<double, 1, kStateSize> H = Eigen::Matrix<double, 1, kStateSize>::Zero();
-    H(0, kPsi) = 1;
-    const double sh = std::max(imu->heading_std, params_.min_heading_std);
-    const bool heading_ok = update<1>(s, Eigen::Matrix<double, 1, 1>(wrap_angle(imu->heading - s.x(kPsi))), H,
-                                      Eigen::Matrix<double, 1, 1>(sh * sh));
-    H.setZero();
-    H(0, kPsiRate) = 1;
-    const double sr = std::max(imu->yaw_rate_std, params_.min_yaw_rate_std);
-    const bool rate_ok = update<1>(s, Eigen::Matrix<double, 1, 1>(imu->yaw_rate - s.x(kPsiRate)), H,
-                                   Eigen::Matrix<double, 1, 1>(sr * sr));
-    s.air_heading_offset = air_heading_offset(imu->roll, imu->pitch);
-    return heading_ok && rate_ok ? Fuse::kAccepted : Fuse::kOutlier;
-  }
+  if (const auto* imu = std::get_if<ImuMeasurement>(&m)) return fuse_imu(s, *imu);
   const auto& a = std::get<AirspeedMeasurement>(m);
   Eigen::Matrix<double, 1, kStateSize> H = Eigen::Matrix<double, 1, kStateSize>::Zero();
   H(0, kV) = 1;
@@ -297,7 +325,10 @@ TrackingEkf::Fuse TrackingEkf::fuse(FilterState& s, const Measurement& m) const
 void TrackingEkf::count(const Measurement& m, Fuse f)
 {
   if (f == Fuse::kOutlier) ++counters_.outliers_rejected;
-  if (f == Fuse::kReinitialised) ++counters_.gnss_reinitialisations;
+  if (f == Fuse::kReinitialised) {
+    if (std::holds_alternative<GnssMeasurement>(m)) ++counters_.gnss_reinitialisations;
+    else ++counters_.imu_reinitialisations;  // airspeed has no recovery (1 state, no coupling)
+  }
   if (f == Fuse::kAccepted) {
     if (std::holds_alternative<GnssMeasurement>(m)) ++counters_.gnss_accepted;
     else if (std::holds_alternative<ImuMeasurement>(m)) ++counters_.imu_accepted;
@@ -313,6 +344,7 @@ Outcome TrackingEkf::process_measurement(const Measurement& m, double stamp)
     history_.push_back(std::move(e));
     count(m, f);
     prune();
+    if (f == Fuse::kReinitialised) return Outcome::kReinitialised;
     return f == Fuse::kOutlier ? Outcome::kOutlier : Outcome::kFused;
   }
   // Late: find the first fused measurement stamped after this one and restore the filter before it.
@@ -338,6 +370,7 @@ Outcome TrackingEkf::process_measurement(const Measurement& m, double stamp)
   count(m, f);
   ++counters_.late_reprocessed;
   prune();
+  if (f == Fuse::kReinitialised) return Outcome::kReinitialised;
   return f == Fuse::kOutlier ? Outcome::kOutlier : Outcome::kFusedLate;
 }
 

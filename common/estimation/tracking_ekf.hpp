@@ -18,6 +18,10 @@
 // 100 Hz IMU) roll the filter back to the snapshot before their stamp and re-fuse everything
 // after it, if the stamp is within `history_horizon`; older ones are rejected and counted.
 // Every update is chi-square gated (probability `gate_probability`) and outliers are counted.
+// A sensor gated out many times in a row means the filter, not the sensor, is wrong (it lost
+// track of a manoeuvre its random-walk model could not follow): GNSS then restarts the position
+// at the fix, the IMU restarts heading and yaw rate at the sample (cf. PX4 EKF2's resets on
+// innovation-test failure). Without this the filter can lock itself out of a sensor for good.
 // Without an accepted GNSS fix for `gnss_timeout` the estimate is DEGRADED (the prediction keeps
 // running, the covariance grows); a covariance beyond `failed_position_std` is FAILED.
 #pragma once
@@ -49,7 +53,12 @@ struct EkfParams {
   // move airspeed, yaw rate and wind faster than a "slowly varying" model would allow, and a
   // too-small q there gets good GNSS fixes gated out as outliers.
   double q_airspeed = 0.5;   // [m^2/s^3]
-  double q_yaw_rate = 0.2;   // [rad^2/s^3]
+  // A yaw acceleration a passes the 1-dof gate at IMU period dt only while a^2 dt / q < 12.1,
+  // i.e. a < sqrt(12.1 q / dt). The 6-DOF Aerosonde flown bang-bang reaches 9.8 rad/s^2 (0.88
+  // rad/s swings); at 50 Hz, 0.2 allowed 11 rad/s^2 (7.8 with one sample lost), 1.0 allows 25
+  // (17). The rate is measured directly, so this costs little: heading RMSE on the S-turns
+  // 0.0033 -> 0.0035 rad, position and wind unchanged.
+  double q_yaw_rate = 1.0;   // [rad^2/s^3]
   double q_wind = 0.2;       // [m^2/s^3] ~ 2 sigma^2 / (L/V) of light Dryden turbulence
   bool estimate_wind = true; // false: wind states pinned at 0 with no uncertainty
   // Initial 1-sigma of the states not measured at initialisation.
@@ -69,6 +78,12 @@ struct EkfParams {
   double gnss_timeout = 1.0;         // no accepted GNSS for this long -> DEGRADED [s]
   double failed_position_std = 500.0;  // position 1-sigma beyond this -> FAILED [m]
   int max_consecutive_gnss_rejections = 10;  // then re-initialise position at the fix (the filter was wrong)
+  // IMU samples in a row with the heading or the yaw-rate update gated out, then heading and
+  // yaw rate are re-initialised at the sample. 5 = 0.05 s at the sim's 100 Hz, 0.1 s at 50 Hz:
+  // long enough that chance rejections never chain (a sample fails by chance with p ~ 2 x
+  // (1 - gate_probability) = 1e-3, 5 in a row ~ 1e-15), short enough that the heading, dead-
+  // reckoned on a rate up to ~1 rad/s stale (the observed +-0.9 rad/s swings), drifts <= 0.1 rad.
+  int max_consecutive_imu_rejections = 5;
 
   void validate() const;  // throws std::invalid_argument naming the field
 };
@@ -81,6 +96,7 @@ struct EkfCounters {
   std::uint64_t invalid_rejected = 0;    // non-finite values or stamps
   std::uint64_t gnss_no_fix = 0;         // fix = false messages
   std::uint64_t gnss_reinitialisations = 0;
+  std::uint64_t imu_reinitialisations = 0;  // heading + yaw rate restarted at an IMU sample
 };
 
 // delta: the ENU heading of the horizontal air velocity minus the yaw, for level flight at
@@ -97,8 +113,12 @@ struct Estimate {
   std::array<double, kStateSize * kStateSize> covariance_row_major() const;
 };
 
-// What happened to one measurement.
-enum class Outcome { kFused, kFusedLate, kOutlier, kTooOld, kInvalid, kNoFix, kBeforeInit, kInitialised };
+// What happened to one measurement. kReinitialised: gated out once too often in a row, so the
+// filter restarted the states this sensor measures from it (position for GNSS, heading and yaw
+// rate for the IMU); in order or late.
+enum class Outcome {
+  kFused, kFusedLate, kOutlier, kTooOld, kInvalid, kNoFix, kBeforeInit, kInitialised, kReinitialised
+};
 
 class TrackingEkf {
  public:
@@ -129,11 +149,13 @@ class TrackingEkf {
     double last_gnss = -1e300;  // stamp of the last accepted GNSS position
     double air_heading_offset = 0.0;  // delta, from the latest IMU attitude [rad]
     int consecutive_gnss_rejections = 0;
+    int consecutive_imu_rejections = 0;  // IMU samples in a row with a channel gated out
   };
   struct Entry {
     Measurement m;
     FilterState before;  // the filter just before fusing m
   };
+  // For an IMU sample kOutlier means at least one of its two channels was gated out.
   enum class Fuse { kAccepted, kOutlier, kReinitialised };
 
   Outcome process_measurement(const Measurement& m, double stamp);
@@ -141,6 +163,7 @@ class TrackingEkf {
   void predict(FilterState& s, double t) const;
   Fuse fuse(FilterState& s, const Measurement& m) const;
   Fuse fuse_gnss(FilterState& s, const GnssMeasurement& m) const;
+  Fuse fuse_imu(FilterState& s, const ImuMeasurement& m) const;
   template <int M>
   bool update(FilterState& s, const Eigen::Matrix<double, M, 1>& innovation,
               const Eigen::Matrix<double, M, kStateSize>& H, const Eigen::Matrix<double, M, M>& R) const;

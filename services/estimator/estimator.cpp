@@ -20,6 +20,10 @@ void Estimator::count(Outcome o, int sensor)
       ++counters_.late_fused;
       break;
     case Outcome::kOutlier: ++counters_.outliers_rejected; break;
+    case Outcome::kReinitialised:  // not an outlier: the sample was used, to restart the filter
+      if (sensor == 0) ++counters_.gnss_reinitialisations;
+      else if (sensor == 1) ++counters_.imu_reinitialisations;
+      break;
     case Outcome::kTooOld: ++counters_.too_old_rejected; break;
     case Outcome::kInvalid: ++counters_.invalid_rejected; break;
     case Outcome::kNoFix: ++counters_.gnss_no_fix; break;

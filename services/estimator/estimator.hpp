@@ -25,6 +25,8 @@ struct EstimatorCounters {
   std::uint64_t late_fused = 0;          // out of order, fused by rolling back
   std::uint64_t too_old_rejected = 0;    // beyond the EKF's history
   std::uint64_t outliers_rejected = 0;   // chi-square gate
+  // Gated out too often in a row: GNSS restarted the position, the IMU heading and yaw rate.
+  std::uint64_t gnss_reinitialisations = 0, imu_reinitialisations = 0;
   std::uint64_t invalid_rejected = 0;    // non-finite
   std::uint64_t gnss_no_fix = 0;
   std::uint64_t before_init = 0;         // IMU/airspeed before the first GNSS fix (kept for init)

@@ -46,6 +46,9 @@ config::Schema EstimatorParams::schema()
       .greater_than(0.0).less_than(1.0);
   s.add_int("ekf.max_consecutive_gnss_rejections", d.max_consecutive_gnss_rejections, "",
             "then re-initialise position at the fix").min(1);
+  s.add_int("ekf.max_consecutive_imu_rejections", d.max_consecutive_imu_rejections, "",
+            "IMU samples in a row with heading or yaw rate gated out, then re-initialise both at the sample")
+      .range(1, 1e6);  // bounded so the cast to int cannot wrap
   return s;
 }
 
@@ -62,6 +65,7 @@ EstimatorParams EstimatorParams::from(const config::ParameterSet& p)
   r.ekf.estimate_wind = p.get_bool("ekf.estimate_wind");
   r.ekf.gate_probability = p.get_double("ekf.gate_probability");
   r.ekf.max_consecutive_gnss_rejections = static_cast<int>(p.get_int("ekf.max_consecutive_gnss_rejections"));
+  r.ekf.max_consecutive_imu_rejections = static_cast<int>(p.get_int("ekf.max_consecutive_imu_rejections"));
   try {
     r.ekf.validate();
   } catch (const std::invalid_argument& e) {

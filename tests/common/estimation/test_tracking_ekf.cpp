@@ -111,6 +111,96 @@ TEST(TrackingEkf, PersistentJumpReinitialisesPosition)
   EXPECT_NEAR(ekf.estimate_at(t)->x(kX), 20.0 * t + 100.0, 1.0);
 }
 
+// IMU samples of a turn at `rate` entered instantly at t0 (heading ramp consistent with it).
+ImuMeasurement turning_imu(double t0, double rate, int k)
+{
+  const double t = t0 + 0.01 * k;
+  return ImuMeasurement{t, rate * (t - t0), rate, 0.01, 0.005};
+}
+
+// The filter converged at yaw rate 0, then the aircraft snaps into a 0.8 rad/s turn (a
+// bang-bang policy does this). With the yaw-rate noise of the observed lock-out (0.2) the
+// random-walk model cannot follow a step that size: the rate, then the heading get gated out,
+// and without a recovery the filter would not fuse the IMU again.
+TEST(TrackingEkf, YawRateStepTheModelCannotFollowReinitialisesHeadingAndRate)
+{
+  EkfParams p;
+  p.q_yaw_rate = 0.2;
+  TrackingEkf ekf(p);
+  feed_in_order(ekf, 1.0);
+  ASSERT_EQ(ekf.counters().outliers_rejected, 0u);
+  const double rate = 0.8, t0 = 1.0;
+  auto turning = [&](int k) { return turning_imu(t0, rate, k); };
+  const int n = ekf.params().max_consecutive_imu_rejections;
+  for (int k = 1; k < n; ++k) EXPECT_EQ(ekf.process(turning(k)), Outcome::kOutlier) << "sample " << k;
+  EXPECT_EQ(ekf.process(turning(n)), Outcome::kReinitialised);
+  EXPECT_EQ(ekf.counters().imu_reinitialisations, 1u);
+  EXPECT_EQ(ekf.counters().outliers_rejected, static_cast<std::uint64_t>(n - 1));
+  EXPECT_EQ(ekf.counters().gnss_reinitialisations, 0u);
+  const auto reset = ekf.estimate_at(turning(n).stamp);
+  EXPECT_NEAR(reset->x(kPsiRate), rate, 1e-9);
+  EXPECT_NEAR(reset->x(kPsi), turning(n).heading, 1e-9);
+  EXPECT_NEAR(reset->P(kPsiRate, kPsiRate), 0.005 * 0.005, 1e-12);
+  EXPECT_EQ(reset->P(kPsi, kX), 0.0) << "restarted uncorrelated";
+  // From then on every sample of the turn fuses and the filter follows it.
+  const std::uint64_t accepted = ekf.counters().imu_accepted;
+  for (int k = n + 1; k <= 100; ++k) EXPECT_EQ(ekf.process(turning(k)), Outcome::kFused) << "sample " << k;
+  EXPECT_EQ(ekf.counters().imu_accepted, accepted + 100 - n);
+  EXPECT_EQ(ekf.counters().imu_reinitialisations, 1u);
+  const auto e = ekf.estimate_at(turning(100).stamp);
+  EXPECT_NEAR(e->x(kPsiRate), rate, 0.02);
+  EXPECT_NEAR(e->x(kPsi), turning(100).heading, 0.02);
+}
+
+// The default yaw-rate noise is sized for the aircraft's yaw accelerations: the same step is
+// followed by the filter itself, without a reset.
+TEST(TrackingEkf, DefaultYawRateNoiseFollowsTheStepWithoutReinitialising)
+{
+  TrackingEkf ekf;
+  feed_in_order(ekf, 1.0);
+  for (int k = 1; k <= 5; ++k) ekf.process(turning_imu(1.0, 0.8, k));
+  for (int k = 6; k <= 20; ++k) EXPECT_EQ(ekf.process(turning_imu(1.0, 0.8, k)), Outcome::kFused) << "sample " << k;
+  EXPECT_EQ(ekf.counters().imu_reinitialisations, 0u);
+  EXPECT_LE(ekf.counters().outliers_rejected, 4u);
+  const auto e = ekf.estimate_at(1.2);
+  EXPECT_NEAR(e->x(kPsiRate), 0.8, 0.02);
+  EXPECT_NEAR(e->x(kPsi), 0.8 * 0.2, 0.02);
+}
+
+// A wild IMU sample, or a burst one shorter than the limit, is gated out and changes nothing.
+TEST(TrackingEkf, ShortImuOutlierBurstIsRejectedWithoutReinitialising)
+{
+  TrackingEkf ekf;
+  feed_in_order(ekf, 1.0);
+  const auto before = ekf.estimate_at(1.0);
+  EXPECT_EQ(ekf.process(ImuMeasurement{1.01, 1.0, 2.0, 0.01, 0.005}), Outcome::kOutlier);  // single
+  EXPECT_EQ(ekf.process(imu_at(1.02)), Outcome::kFused);
+  const int n = ekf.params().max_consecutive_imu_rejections;
+  for (int k = 1; k < n; ++k)
+    EXPECT_EQ(ekf.process(ImuMeasurement{1.02 + 0.01 * k, -1.0, 2.0, 0.01, 0.005}), Outcome::kOutlier) << k;
+  const double t = 1.02 + 0.01 * n;
+  EXPECT_EQ(ekf.process(imu_at(t)), Outcome::kFused) << "the run of rejections was reset by an accepted sample";
+  EXPECT_EQ(ekf.counters().imu_reinitialisations, 0u);
+  EXPECT_EQ(ekf.counters().outliers_rejected, static_cast<std::uint64_t>(n));
+  const auto after = ekf.estimate_at(t);
+  EXPECT_NEAR(after->x(kPsi), 0.0, 0.005);
+  EXPECT_NEAR(after->x(kPsiRate), 0.0, 0.01);
+  EXPECT_LT(after->P(kPsi, kPsi), 2.0 * before->P(kPsi, kPsi) + 1e-4);
+}
+
+// Only consecutive rejections count: one channel failing on alternate samples never restarts.
+TEST(TrackingEkf, AlternatingImuOutliersDoNotReinitialise)
+{
+  TrackingEkf ekf;
+  feed_in_order(ekf, 1.0);
+  for (int k = 1; k <= 40; ++k) {
+    const double t = 1.0 + 0.01 * k;
+    const Outcome o = ekf.process(k % 2 ? ImuMeasurement{t, 0.0, 3.0, 0.01, 0.005} : imu_at(t));
+    EXPECT_EQ(o, k % 2 ? Outcome::kOutlier : Outcome::kFused) << k;
+  }
+  EXPECT_EQ(ekf.counters().imu_reinitialisations, 0u);
+}
+
 TEST(TrackingEkf, InvalidAndNoFixMeasurementsAreCounted)
 {
   TrackingEkf ekf;
@@ -170,6 +260,11 @@ TEST(TrackingEkf, BadParametersThrow)
   p = EkfParams{};
   p.max_predict_step = NAN;
   EXPECT_THROW(TrackingEkf{p}, std::invalid_argument);
+  p = EkfParams{};
+  p.max_consecutive_imu_rejections = 0;
+  EXPECT_THROW(TrackingEkf{p}, std::invalid_argument);
+  p.max_consecutive_imu_rejections = 1;
+  EXPECT_NO_THROW(TrackingEkf{p});
 }
 
 TEST(TrackingEkf, UnboundedCovarianceIsReportedFailed)

@@ -197,6 +197,59 @@ TEST(Estimator, LateTooOldOutlierAndInvalidMeasurementsAreCounted)
   EXPECT_EQ(c.invalid_rejected, before.invalid_rejected + 1);
 }
 
+// Re-initialisations are their own outcome: counted as such, neither accepted nor outliers.
+TEST(Estimator, ReinitialisationsAreCountedPerSensorNotAsOutliers)
+{
+  estimation::EkfParams p;
+  p.q_yaw_rate = 0.2;  // so that the filter cannot follow the yaw-rate step below by itself
+  Estimator est(p);
+  auto gnss = [](double t, double dx) {
+    estimation::GnssMeasurement g;
+    g.stamp = t;
+    g.x = 20.0 * t + dx;
+    g.vx = 20.0;
+    g.position_std = 0.5;
+    g.velocity_std = 0.1;
+    return g;
+  };
+  auto imu = [](double t, double heading, double rate) {
+    estimation::ImuMeasurement m;
+    m.stamp = t;
+    m.heading = heading;
+    m.yaw_rate = rate;
+    m.heading_std = 0.01;
+    m.yaw_rate_std = 0.005;
+    return m;
+  };
+  est.on_imu(imu(0.0, 0.0, 0.0));
+  ASSERT_EQ(est.on_gnss(gnss(0.0, 0.0)), estimation::Outcome::kInitialised);
+  for (int k = 1; k <= 100; ++k) {
+    est.on_imu(imu(0.01 * k, 0.0, 0.0));
+    if (k % 20 == 0) est.on_gnss(gnss(0.01 * k, 0.0));
+  }
+  const auto before = est.counters();
+  ASSERT_EQ(before.outliers_rejected, 0u);
+  // A yaw-rate step of 0.8 rad/s: gated out until the IMU limit, then heading and rate restart.
+  const int n_imu = est.ekf().params().max_consecutive_imu_rejections;
+  for (int k = 1; k <= n_imu; ++k) {
+    const double t = 1.0 + 0.01 * k;
+    EXPECT_EQ(est.on_imu(imu(t, 0.8 * (t - 1.0), 0.8)),
+              k < n_imu ? estimation::Outcome::kOutlier : estimation::Outcome::kReinitialised);
+  }
+  // A persistent 100 m GNSS jump: gated out until the GNSS limit, then the position restarts.
+  const int n_gnss = est.ekf().params().max_consecutive_gnss_rejections;
+  for (int k = 1; k <= n_gnss; ++k) {
+    EXPECT_EQ(est.on_gnss(gnss(1.05 + 0.01 * k, 100.0)),
+              k < n_gnss ? estimation::Outcome::kOutlier : estimation::Outcome::kReinitialised);
+  }
+  const auto& c = est.counters();
+  EXPECT_EQ(c.imu_reinitialisations, 1u);
+  EXPECT_EQ(c.gnss_reinitialisations, 1u);
+  EXPECT_EQ(c.outliers_rejected, before.outliers_rejected + (n_imu - 1) + (n_gnss - 1));
+  EXPECT_EQ(c.imu_accepted, before.imu_accepted);
+  EXPECT_EQ(c.gnss_accepted, before.gnss_accepted);
+}
+
 TEST(Estimator, StateMessageCarriesCovarianceAndStatus)
 {
   estimator::StateData s;
@@ -227,6 +280,10 @@ TEST(EstimatorParams, ClockModeNeedsSimTimeAndEkfFieldsAreRead)
   EXPECT_DOUBLE_EQ(e.ekf.q_wind, 0.05);
   EXPECT_DOUBLE_EQ(e.ekf.gnss_timeout, 2.0);
   EXPECT_THROW(p.set("ekf.q_wind", -1.0, o), InputError);
+  EXPECT_EQ(e.ekf.max_consecutive_imu_rejections, estimation::EkfParams{}.max_consecutive_imu_rejections);
+  p.set("ekf.max_consecutive_imu_rejections", std::int64_t{8}, o);
+  EXPECT_EQ(estimator::EstimatorParams::from(p).ekf.max_consecutive_imu_rejections, 8);
+  EXPECT_THROW(p.set("ekf.max_consecutive_imu_rejections", std::int64_t{0}, o), InputError);
 }
 
 TEST(EstimatorParams, TheDeployedParamsFileLoads)
