@@ -32,6 +32,18 @@ fdds::DataWriterQos QosPreset::writer_qos() const
   apply(*this, qos);
   // Synchronous publication: the lowest latency for the small messages of the contract.
   qos.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
+  // No data sharing: Fast DDS would deliver plain types (Clock) by their own thread, so /clock
+  // could overtake the sensors of its lockstep step; everything goes through the SHM/UDP transport.
+  qos.data_sharing().off();
+  // Reliable-protocol timers tuned for many small samples (docs/design/services.md, QoS). Fast DDS
+  // 2.9 by default piggybacks a heartbeat on every write once a keep-last history is full and arms
+  // a zero-length NACK-suppression timer per sample and reader: an ACKNACK and two timer-thread
+  // wake-ups per sample, which halved the lockstep rate. Instead: a heartbeat every 100 ms and
+  // 20 ms of NACK suppression — a lost sample is repaired within about 0.1 s.
+  auto& reliable = qos.reliable_writer_qos();
+  reliable.disable_heartbeat_piggyback = true;
+  reliable.times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
+  reliable.times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 20000000);
   return qos;
 }
 
@@ -39,6 +51,7 @@ fdds::DataReaderQos QosPreset::reader_qos() const
 {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   apply(*this, qos);
+  qos.data_sharing().off();  // as the writers
   return qos;
 }
 

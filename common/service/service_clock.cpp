@@ -14,7 +14,7 @@ ServiceClock::ServiceClock(dds::Node& node, bool use_sim_time)
     sim_ = static_cast<time::SimClock*>(clock_.get());
     time::SimClock* sim = sim_;
     clock_sub_ = node.create_subscription<curvetrack_msgs::msg::Clock>(
-        "/clock", dds::QosPreset::reliable(1),
+        "/clock", dds::QosPreset::latched(),  // the current time at once on joining
         [sim](const curvetrack_msgs::msg::Clock& msg, const dds::MessageInfo&) {
           sim->set_time(dds::from_time_msg(msg.clock()));
         });

@@ -205,6 +205,16 @@ std::optional<StepOutput> OnboardController::recompute()
   return step(last_state_, true);
 }
 
+std::optional<StepOutput> OnboardController::answer_unanswered(std::optional<std::int64_t> now_ns)
+{
+  if (!path_ || !unanswered_) return std::nullopt;
+  const msg::VehicleState m = *unanswered_;
+  unanswered_.reset();
+  if (now_ns && *now_ns - time::from_idl(m.header().stamp()) > time::seconds_to_nanoseconds(params_.state_timeout))
+    return std::nullopt;
+  return step(m, false);
+}
+
 msg::ControlCommand OnboardController::make_safe(std::int64_t now_ns, const char* label)
 {
   msg::ControlCommand c;
@@ -233,6 +243,8 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
 {
   if (!path_) {
     ++counters_.states_without_path;
+    if (!unanswered_ || time::from_idl(m.header().stamp()) > time::from_idl(unanswered_->header().stamp()))
+      unanswered_ = m;
     return std::nullopt;
   }
   const double heading = params_.heading_source == "course" ? m.course() : m.psi();

@@ -91,6 +91,10 @@ class OnboardController {
   std::optional<StepOutput> on_state(const curvetrack_msgs::msg::VehicleState& msg);
   // Recomputes for the last state after an episode restart.
   std::optional<StepOutput> recompute();
+  // The command for the newest state that arrived before the first path, once a path is known
+  // (a lockstep sim is still waiting for it), unless it is older than state_timeout at now_ns
+  // (nullopt: the clock has not started, nothing is stale). At most once per such state.
+  std::optional<StepOutput> answer_unanswered(std::optional<std::int64_t> now_ns);
   // The safe command if a path is known, a state was seen and it is older than state_timeout.
   std::optional<curvetrack_msgs::msg::ControlCommand> safe_command(std::int64_t now_ns);
 
@@ -130,6 +134,7 @@ class OnboardController {
   std::optional<curvetrack_msgs::msg::EpisodeStart> pending_episode_;  // before the path arrived
 
   // Last state
+  std::optional<curvetrack_msgs::msg::VehicleState> unanswered_;  // newest state seen without a path
   bool have_state_ = false;
   std::int64_t last_stamp_ns_ = 0;
   curvetrack_msgs::msg::VehicleState last_state_;

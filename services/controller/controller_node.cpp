@@ -14,8 +14,10 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
 {
   sync_counters();
   diagnostics_.set_status(service::Level::kWarn, "waiting for mission/path");
-  command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable(10));
-  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>("control/tracking", dds::QosPreset::sensor());
+  // Durable, like state and /clock: an answer written before the sim's reader matched on this
+  // side still arrives (discovery completes at different times on the two sides).
+  command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable_durable(10));
+  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>("control/tracking", dds::QosPreset::sensor_writer());
   sample_pub_ = node_.create_publisher<msg::IrlSample>("learning/samples", dds::QosPreset::samples());
   path_sub_ = node_.create_subscription<msg::Path>("mission/path", dds::QosPreset::latched(), [this](const msg::Path& m, const dds::MessageInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -25,6 +27,11 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
       std::cout << "controller: path " << m.path_id() << " (" << m.control_points().size() << " control points, v_d " << m.v_d()
                 << ")" << std::endl;
       diagnostics_.set_status(service::Level::kOk, "tracking path " + std::to_string(m.path_id()));
+      // A state that came before the path is answered now: in lockstep the sim still waits for it.
+      // (No /clock yet in sim time: nothing can have gone stale.)
+      const time::TimePoint now = clock_.now();
+      if (auto out = logic_.answer_unanswered(now.is_valid() ? std::optional<std::int64_t>(now.nanoseconds()) : std::nullopt))
+        publish(*out);
     }
     sync_counters();
   });
@@ -44,7 +51,7 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
     }
     sync_counters();
   });
-  state_sub_ = node_.create_subscription<msg::VehicleState>("state", dds::QosPreset::reliable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) {
+  state_sub_ = node_.create_subscription<msg::VehicleState>("state", dds::QosPreset::reliable_durable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool was_safe = logic_.in_safe_mode();
     if (auto out = logic_.on_state(m)) {

@@ -73,7 +73,9 @@ EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
     : node_(node), params_(std::move(params)), estimator_(params_.ekf), clock_(node, params_.use_sim_time)
 {
   diagnostics_ = std::make_unique<service::Diagnostics>(node_, "estimator");
-  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::reliable(10));
+  // Durable: a controller whose reader matches after a state was published (start-up) still gets
+  // it: in lockstep the sim waits for the answer to exactly that state.
+  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::reliable_durable(10));
   gnss_sub_ = node_.create_subscription<msg::Gnss>("sensors/gnss", dds::QosPreset::sensor(),
                                                    [this](const msg::Gnss& m, const dds::MessageInfo&) {
                                                      std::lock_guard<std::mutex> lock(mutex_);
@@ -139,6 +141,8 @@ void EstimatorNode::update_diagnostics()
   set("late_fused", c.late_fused);
   set("too_old_rejected", c.too_old_rejected);
   set("outliers_rejected", c.outliers_rejected);
+  set("gnss_reinitialisations", c.gnss_reinitialisations);
+  set("imu_reinitialisations", c.imu_reinitialisations);
   set("invalid_rejected", c.invalid_rejected);
   set("gnss_no_fix", c.gnss_no_fix);
   set("before_episode", c.before_episode);
@@ -175,7 +179,8 @@ int EstimatorNode::run()
   const EstimatorCounters c = estimator_.counters();
   std::cout << "curvetrack-estimator: states " << c.states << ", gnss " << c.gnss_accepted << ", imu "
             << c.imu_accepted << ", airspeed " << c.airspeed_accepted << ", late " << c.late_fused
-            << ", outliers " << c.outliers_rejected << ", too old " << c.too_old_rejected << std::endl;
+            << ", outliers " << c.outliers_rejected << ", too old " << c.too_old_rejected << ", reinit gnss "
+            << c.gnss_reinitialisations << ", reinit imu " << c.imu_reinitialisations << std::endl;
   return 0;
 }
 

@@ -17,6 +17,9 @@ std::int32_t contract_depth(const std::string& topic, const dds::QosPreset& writ
   const auto ends_with = [&](const std::string& suffix) {
     return topic.size() >= suffix.size() && topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
+  if (ends_with("/state") || ends_with("/control/command")) return dds::QosPreset::reliable_durable().depth;
+  if (topic.find("/sensors/") != std::string::npos || ends_with("/sim/truth") || ends_with("/control/tracking"))
+    return dds::QosPreset::sensor_writer().depth;
   if (writer_qos.durability == dds::QosPreset::Durability::kTransientLocal) return dds::QosPreset::latched().depth;
   if (ends_with("/learning/samples")) return dds::QosPreset::samples().depth;
   if (topic == "/clock") return 1;

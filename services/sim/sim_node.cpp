@@ -180,19 +180,21 @@ SimParams with_vehicles(SimParams p, const dds::Node& node)
 SimNode::SimNode(dds::Node& node, SimParams params)
     : node_(node), params_(with_vehicles(std::move(params), node)), sim_(params_)
 {
-  clock_pub_ = node_.create_publisher<msg::Clock>("/clock", dds::QosPreset::reliable(1));
+  // Latched: a late joiner (an estimator whose reader matched after step 0, a tool) learns the
+  // current time at once instead of waiting for, or missing, the next step.
+  clock_pub_ = node_.create_publisher<msg::Clock>("/clock", dds::QosPreset::latched());
   for (std::size_t i = 0; i < sim_.vehicle_count(); ++i) {
     auto io = std::make_unique<VehicleIo>();
     const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
     io->ns = ns;
     if (params_.publish_sensors) {
-      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::sensor());
-      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::sensor());
-      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::sensor());
+      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::sensor_writer());
+      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::sensor_writer());
+      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::sensor_writer());
     }
-    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::sensor());
+    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::sensor_writer());
     if (params_.publish_state)
-      io->state = node_.create_publisher<msg::VehicleState>(ns + "/state", dds::QosPreset::reliable(10));
+      io->state = node_.create_publisher<msg::VehicleState>(ns + "/state", dds::QosPreset::reliable_durable(10));  // as the estimator
     io->episode_pub = node_.create_publisher<msg::EpisodeStart>(ns + "/sim/episode", dds::QosPreset::latched());
     io_.push_back(std::move(io));
   }
@@ -202,7 +204,7 @@ SimNode::SimNode(dds::Node& node, SimParams params)
     VehicleIo& io = *io_[i];
     const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
     io.command_sub = node_.create_subscription<msg::ControlCommand>(
-        ns + "/control/command", dds::QosPreset::reliable(10),
+        ns + "/control/command", dds::QosPreset::reliable_durable(10),
         [this, i](const msg::ControlCommand& m, const dds::MessageInfo&) { on_command(i, m); });
     io.sim_command_sub = node_.create_subscription<msg::SimCommand>(
         ns + "/sim/command", dds::QosPreset::reliable(10),
@@ -234,14 +236,19 @@ void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
   if (!std::isfinite(m.u_v()) || !std::isfinite(m.u_w()))  // still this step's answer: the box holds the last valid one
     log_once("command:non-finite", "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
                                        " (the last valid command is flown, counted as non_finite_commands)");
-  std::lock_guard<std::mutex> lock(command_mutex_);
+  std::unique_lock<std::mutex> lock(command_mutex_);
   VehicleIo& io = *io_[i];
   if (params_.mode == SimMode::kLockstep) {
-    if (io.awaited && !io.ready && stamp_ns == awaited_stamp_ns_ && m.episode() == io.episode) {
+    if (step_open_ && io.awaited && !io.ready && stamp_ns == awaited_stamp_ns_ && m.episode() == io.episode) {
       io.ready = true;
       io.u_v = m.u_v();
       io.u_w = m.u_w();
-      command_cv_.notify_all();
+      if (--awaiting_ > 0) return;
+      // The step's last command: advance here, in the DDS receive thread.
+      const auto commands = claim_step();
+      lock.unlock();
+      finish_step(commands);
+      open_step();
       return;
     }
   } else if (m.episode() == io.episode) {
@@ -358,17 +365,114 @@ void SimNode::update_diagnostics()
     diagnostics_->set_status(service::Level::kWarn, "lockstep timeouts");
 }
 
-int SimNode::run()
+std::vector<std::optional<std::pair<double, double>>> SimNode::claim_step()
 {
-  if (params_.mode == SimMode::kLockstep && params_.startup_timeout > 0)
-    std::cout << "curvetrack-sim: waiting up to " << params_.startup_timeout << " s for the controller"
-              << (params_.publish_state ? "" : " and estimator") << std::endl;
-  wait_for_peers();
-  std::cout << "curvetrack-sim: running " << sim_.vehicle_count() << " " << to_string(params_.model)
-            << " vehicle(s) in " << to_string(params_.mode) << " mode, dt " << params_.dt << " s" << std::endl;
-  const std::int64_t dt_ns = params_.dt_ns();
+  std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    VehicleIo& io = *io_[i];
+    if (io.awaited && io.ready) commands[i] = std::make_pair(io.u_v, io.u_w);
+    io.awaited = false;
+  }
+  step_open_ = false;
+  step_idle_ = false;
+  return commands;
+}
+
+void SimNode::finish_step(const std::vector<std::optional<std::pair<double, double>>>& commands)
+{
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  for (std::size_t i = 0; i < io_.size(); ++i)
+    if (commands[i]) sim_.set_command(i, commands[i]->first, commands[i]->second);
+  sim_.end_step();
+}
+
+void SimNode::open_step()
+{
   const std::int64_t end_ns = params_.duration > 0 ? std::llround(params_.duration * 1e9) : -1;
+  std::vector<VehicleOutputs> out;
+  std::int64_t t_ns = 0;
+  bool over;
+  {
+    std::lock_guard<std::mutex> lock(sim_mutex_);
+    over = dds::Shutdown::requested() || (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) ||
+           (end_ns >= 0 && sim_.time_ns() >= end_ns);
+    if (!over) {
+      out = sim_.begin_step();
+      t_ns = sim_.time_ns();
+    }
+  }
+  if (over) {  // (command_mutex_ is never taken under sim_mutex_: update_diagnostics nests them the other way)
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    finished_ = true;
+    command_cv_.notify_all();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    awaited_stamp_ns_ = t_ns;
+    awaiting_ = 0;
+    for (std::size_t i = 0; i < io_.size(); ++i) {
+      io_[i]->episode = out[i].episode;
+      io_[i]->awaited = out[i].running;
+      io_[i]->ready = false;
+      if (out[i].running) ++awaiting_;
+    }
+    ++step_serial_;
+    step_open_ = true;
+    step_idle_ = awaiting_ == 0;
+    if (step_idle_) command_cv_.notify_all();
+  }
+  // Commands for this step can only follow these outputs: the step is open before they leave.
+  publish(out, t_ns);
+}
+
+int SimNode::run_lockstep()
+{
   const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.lockstep_timeout));
+  open_step();
+  std::unique_lock<std::mutex> lock(command_mutex_);
+  std::uint64_t watched = step_serial_;
+  auto deadline = Clock::now() + timeout;
+  auto last_diag = Clock::now();
+  while (!finished_) {
+    // In slices, so a SIGINT/SIGTERM and the diagnostics are served without a callback into this object.
+    command_cv_.wait_for(lock, std::chrono::milliseconds(50));
+    const auto now = Clock::now();
+    if (now - last_diag > std::chrono::milliseconds(200)) {
+      update_diagnostics();
+      last_diag = now;
+    }
+    if (finished_) break;
+    if (step_serial_ != watched) {  // the callbacks are advancing: a new deadline for the new step
+      watched = step_serial_;
+      deadline = now + timeout;
+    }
+    if (!step_open_) continue;  // a callback is advancing right now
+    const bool stopping = dds::Shutdown::requested();
+    if (!(step_idle_ || stopping || now >= deadline)) continue;
+    if (!step_idle_ && !stopping)
+      for (auto& io : io_)
+        if (io->awaited && !io->ready) {  // steps with its last command
+          ++io->timeouts;
+          log_once("timeout:" + io->ns, "lockstep timeout: no " + io->ns + "/control/command for the step at t = " +
+                                            std::to_string(static_cast<double>(awaited_stamp_ns_) * 1e-9) +
+                                            " s within " + std::to_string(params_.lockstep_timeout) +
+                                            " s; stepping with the last command");
+        }
+    const auto commands = claim_step();
+    lock.unlock();
+    finish_step(commands);
+    open_step();
+    lock.lock();
+    watched = step_serial_;
+    deadline = Clock::now() + timeout;
+  }
+  return 0;
+}
+
+void SimNode::run_realtime()
+{
+  const std::int64_t end_ns = params_.duration > 0 ? std::llround(params_.duration * 1e9) : -1;
   const auto wall_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(params_.dt / params_.realtime_factor));
   const auto start = Clock::now();
@@ -385,51 +489,41 @@ int SimNode::run()
     }
     {
       std::lock_guard<std::mutex> lock(command_mutex_);
-      awaited_stamp_ns_ = t_ns;
       for (std::size_t i = 0; i < io_.size(); ++i) {
         io_[i]->episode = out[i].episode;
-        io_[i]->awaited = out[i].running;
-        io_[i]->ready = false;
         if (out[i].episode_start) io_[i]->have_latest = false;  // a command for the old episode is void
       }
     }
     publish(out, t_ns);
     std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
-    if (params_.mode == SimMode::kLockstep) {
-      const auto deadline = Clock::now() + timeout;
-      std::unique_lock<std::mutex> lock(command_mutex_);
-      for (std::size_t i = 0; i < io_.size(); ++i) {
-        VehicleIo& io = *io_[i];
-        if (!io.awaited) continue;
-        // In slices, so a SIGINT/SIGTERM is noticed soon without a callback into this object.
-        while (!io.ready && !dds::Shutdown::requested() && Clock::now() < deadline)
-          command_cv_.wait_until(lock, std::min(deadline, Clock::now() + std::chrono::milliseconds(50)));
-        if (io.ready) commands[i] = std::make_pair(io.u_v, io.u_w);
-        else if (!dds::Shutdown::requested()) ++io.timeouts;
-        io.awaited = false;
-      }
-    } else {
-      const auto wake = start + wall_period * static_cast<long long>(sim_.step_index() + 1);
-      const auto now = Clock::now();
-      if (wake > now) dds::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));
+    const auto wake = start + wall_period * static_cast<long long>(sim_.step_index() + 1);
+    const auto now = Clock::now();
+    if (wake > now) dds::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));
+    {
       std::lock_guard<std::mutex> lock(command_mutex_);
       for (std::size_t i = 0; i < io_.size(); ++i)
         if (io_[i]->have_latest) commands[i] = std::make_pair(io_[i]->u_v, io_[i]->u_w);
     }
-    {
-      std::lock_guard<std::mutex> lock(sim_mutex_);
-      for (std::size_t i = 0; i < io_.size(); ++i)
-        if (commands[i]) sim_.set_command(i, commands[i]->first, commands[i]->second);
-      sim_.end_step();
-    }
-    (void)dt_ns;
-    const auto now = Clock::now();
-    if (now - last_diag > std::chrono::milliseconds(200)) {
+    finish_step(commands);
+    if (Clock::now() - last_diag > std::chrono::milliseconds(200)) {
       std::lock_guard<std::mutex> lock(command_mutex_);
       update_diagnostics();
-      last_diag = now;
+      last_diag = Clock::now();
     }
   }
+}
+
+int SimNode::run()
+{
+  if (params_.mode == SimMode::kLockstep && params_.startup_timeout > 0)
+    std::cout << "curvetrack-sim: waiting up to " << params_.startup_timeout << " s for the controller"
+              << (params_.publish_state ? "" : " and estimator") << std::endl;
+  wait_for_peers();
+  std::cout << "curvetrack-sim: running " << sim_.vehicle_count() << " " << to_string(params_.model)
+            << " vehicle(s) in " << to_string(params_.mode) << " mode, dt " << params_.dt << " s" << std::endl;
+  const auto start = Clock::now();
+  if (params_.mode == SimMode::kLockstep) run_lockstep();
+  else run_realtime();
   wall_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   {
     std::lock_guard<std::mutex> lock(command_mutex_);

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <utility>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +60,14 @@ class SimNode {
   void on_sim_command(std::size_t vehicle, const curvetrack_msgs::msg::SimCommand& msg);
   void on_path(std::size_t vehicle, const curvetrack_msgs::msg::Path& msg);
   void wait_for_peers();
+  int run_lockstep();
+  void run_realtime();
+  // Lockstep transitions, run by whichever thread completes a step: the command callback that
+  // delivers its last awaited command (no hand-over to another thread: one wake-up less per
+  // step), or the main thread on a timeout or a step that awaits nobody.
+  void finish_step(const std::vector<std::optional<std::pair<double, double>>>& commands);
+  void open_step();
+  std::vector<std::optional<std::pair<double, double>>> claim_step();  // command_mutex_ held
   void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
   void update_diagnostics();
   void log_once(const std::string& kind, const std::string& what);
@@ -74,6 +84,12 @@ class SimNode {
   std::mutex command_mutex_;
   std::condition_variable command_cv_;
   std::int64_t awaited_stamp_ns_ = -1;
+  // Lockstep: the open step (its commands are awaited) and its number; finished_ once the run ends.
+  bool step_open_ = false;
+  bool step_idle_ = false;  // the open step awaits no vehicle: the main thread advances it
+  std::size_t awaiting_ = 0;
+  std::uint64_t step_serial_ = 0;
+  bool finished_ = false;
   std::atomic<std::uint64_t> rejected_paths_{0};
   std::mutex log_mutex_;
   std::set<std::string> logged_;

@@ -12,13 +12,23 @@ steps=${2:-20000}
 model=${3:-kinematic}
 with_estimator=${4:-1}
 out=$(mktemp -d)
-trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+pids=""
+# KEEP_LOGS=DIR keeps the services' logs (the estimator prints its counters when it stops).
+cleanup() {
+  [ -n "$pids" ] && kill $pids 2>/dev/null && wait $pids 2>/dev/null
+  [ -n "${KEEP_LOGS:-}" ] && cp -r "$out" "$KEEP_LOGS"
+  rm -rf "$out"
+}
+trap cleanup EXIT
 export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$(( ($$ % 100) + 100 ))}
 "$bin/curvetrack-planner" --ns /uav1 -p path_file:="$repo/deploy/paths/training.yaml" >"$out/planner.log" 2>&1 &
+pids="$pids $!"
 "$bin/curvetrack-controller" --ns /uav1 -p use_sim_time:=true -p kind:=irl \
     -p policy_file:="$repo/deploy/policies/default.yaml" >"$out/controller.log" 2>&1 &
+pids="$pids $!"
 if [ "$with_estimator" = 1 ]; then
   "$bin/curvetrack-estimator" --ns /uav1 -p use_sim_time:=true -p publish_mode:=clock >"$out/estimator.log" 2>&1 &
+  pids="$pids $!"
   state="-p publish_state:=false"
 else
   state="-p publish_state:=true -p publish_sensors:=false"

@@ -114,7 +114,7 @@ class Commander {
     std::this_thread::sleep_for(200ms);  // let the writers' side of discovery catch up
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable(10));
+      command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable_durable(10));
     }
     std::cout << "commander: ready" << std::endl;
   }

@@ -126,6 +126,36 @@ TEST(OnboardController, NoPathNoCommand)
   EXPECT_FALSE(c.safe_command(ns(10.0)).has_value());
 }
 
+TEST(OnboardController, TheStateBeforeThePathIsAnsweredOnceThePathArrives)
+{
+  controller::OnboardController c(params());
+  const path::PathPoint p0 = training_path().at(0.0);
+  EXPECT_FALSE(c.answer_unanswered(ns(0.0)).has_value());  // nothing seen, no path
+  EXPECT_FALSE(c.on_state(state(0.0, p0.x, p0.y, p0.psi)).has_value());
+  EXPECT_FALSE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());
+  EXPECT_FALSE(c.answer_unanswered(ns(0.02)).has_value());  // still no path
+  ASSERT_EQ(c.set_path(path_message()), "");
+  auto out = c.answer_unanswered(ns(0.02));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(time::from_idl(out->command.state_stamp()), ns(0.02));  // the newest one
+  EXPECT_FALSE(c.answer_unanswered(ns(0.02)).has_value());         // once
+  EXPECT_FALSE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());  // and not again as a new state
+}
+
+TEST(OnboardController, AStaleUnansweredStateIsDropped)
+{
+  controller::OnboardController c(params());
+  const path::PathPoint p0 = training_path().at(0.0);
+  EXPECT_FALSE(c.on_state(state(0.0, p0.x, p0.y, p0.psi)).has_value());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_FALSE(c.answer_unanswered(ns(c.params().state_timeout + 0.1)).has_value());
+  // Without a clock (sim time before the first /clock) it is answered.
+  controller::OnboardController d(params());
+  EXPECT_FALSE(d.on_state(state(0.0, p0.x, p0.y, p0.psi)).has_value());
+  ASSERT_EQ(d.set_path(path_message()), "");
+  EXPECT_TRUE(d.answer_unanswered(std::nullopt).has_value());
+}
+
 TEST(OnboardController, CommandOnThePathIsTheFeedForwardInsideTheBox)
 {
   controller::OnboardController c(params());
