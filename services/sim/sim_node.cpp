@@ -569,6 +569,11 @@ std::string SimNode::summary() const
     s << "    lockstep_timeouts: " << io_[i]->timeouts << "\n";
     s << "    ignored_commands: " << io_[i]->ignored << "\n";
     s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
+    // The final truth to the last bit: two lockstep runs with the same inputs must agree here.
+    const aircraft::TruthState t = sim_.truth(i);
+    s << std::setprecision(17) << "    final: {x: " << t.x << ", y: " << t.y << ", psi: " << t.psi << ", airspeed: " << t.airspeed
+      << "}\n"
+      << std::setprecision(6);
   }
   s << "rejections:" << (sim_.rejections().empty() ? " {}\n" : "\n");
   for (const auto& [why, n] : sim_.rejections()) s << "  \"" << why << "\": " << n << "\n";

@@ -102,7 +102,7 @@ class Commander {
           if (m.service() == "sim") sim_diagnostics_ = m;
         });
     state_sub_ = node_.create_subscription<msg::VehicleState>(
-        "state", dds::QosPreset::reliable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) { on_state(m); });
+        "state", dds::QosPreset::reliable_durable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) { on_state(m); });
   }
 
   void start()

@@ -157,6 +157,29 @@ TEST(VehicleLockstep, SameSeedGivesIdenticalTruthStreamAndAnotherSeedDoesNot)
   EXPECT_NE(ta, tc) << "the seed must matter (gusts)";
 }
 
+// With the estimator in the loop too: a step's sensors and its /clock travel the same transport
+// and thread, so every state is fused from exactly the measurements up to its step.
+TEST(VehicleLockstep, WithTheEstimatorSameSeedGivesIdenticalStatesAndFinalTruth)
+{
+  const std::vector<std::string> params{"model:=fixed_wing", "wind.gusts:=light", "seed:=5", "max_steps:=400"};
+  const RunResult a = run_lockstep(params, /*with_estimator=*/true);
+  const RunResult b = run_lockstep(params, /*with_estimator=*/true);
+  ASSERT_EQ(a.sim_rc, std::optional<int>(0)) << a.describe;
+  ASSERT_EQ(b.sim_rc, std::optional<int>(0)) << b.describe;
+  // No step waited for its timeout, not even the first (the lockstep hops are durable).
+  EXPECT_EQ(summary_value(a.summary, "lockstep_timeouts"), 0) << a.summary;
+  EXPECT_EQ(summary_value(b.summary, "lockstep_timeouts"), 0) << b.summary;
+  const std::string sa = read_file(a.state_csv), sb = read_file(b.state_csv);
+  EXPECT_EQ(std::count(sa.begin(), sa.end(), '\n'), 401) << "header + one state per step";
+  EXPECT_EQ(sa, sb) << "same inputs, different estimates";
+  auto final_line = [](const std::string& summary) {
+    const auto k = summary.find("final: ");
+    return k == std::string::npos ? std::string() : summary.substr(k, summary.find('\n', k) - k);
+  };
+  EXPECT_FALSE(final_line(a.summary).empty()) << a.summary;
+  EXPECT_EQ(final_line(a.summary), final_line(b.summary));
+}
+
 TEST(VehicleLockstep, BadSimCommandsAreRejectedAndCountedWhileTheSimKeepsStepping)
 {
   const RunResult r = run_lockstep({"model:=kinematic", "max_steps:=150", "map_radius:=5000"}, /*with_estimator=*/false,
