@@ -39,6 +39,8 @@ class EpisodeScheduler {
   // Common random numbers: every vehicle starts its sequence of starts again from the seed, with
   // a new episode at once (called when a new policy version is published).
   void restart_starts();
+  // Episodes requested from now on last this long (the admissibility probe flies longer ones).
+  void set_episode_duration(double seconds) { episode_duration_ = seconds; }
 
   std::uint32_t next_episode() const { return next_episode_; }
   std::uint64_t episodes_started() const { return started_; }

@@ -19,7 +19,8 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       learner_(params),
       scheduler_(params.starts, params.episode_duration, params.cut_radius, params.seed, params.reset_retry,
                  resume_ ? resume_->next_episode : 1),
-      diagnostics_(node, "learner")
+      diagnostics_(node, "learner"),
+      probe_(params.probe)
 {
   status_pub_ = node_.create_publisher<msg::LearnerStatus>("/learner/status", dds::QosPreset::reliable(10));
   for (const std::string& v : params_.vehicles) {
@@ -95,6 +96,31 @@ void LearnerNode::write_checkpoint()
   }
 }
 
+void LearnerNode::start_probe()
+{
+  probing_ = true;
+  scheduler_.set_episode_duration(params_.probe.duration);
+  std::cout << "learner: probing the initial policy (version " << learner_.version() << ") on " << params_.probe.episodes
+            << " episodes of " << params_.probe.duration << " s" << std::endl;
+}
+
+void LearnerNode::end_probe()
+{
+  probing_ = false;
+  const ProbeResult& r = probe_.result();
+  std::cout << "learner: probe: the initial policy " << r.describe() << " (|y_e| < " << params_.probe.y_tolerance << " m for the last "
+            << params_.probe.hold << " s)" << std::endl;
+  diagnostics_.counter("probe_episodes") = r.probed;
+  diagnostics_.counter("probe_converged") = r.converged;
+  diagnostics_.counter("probe_bounded") = r.bounded;
+  if (r.converged < r.probed) diagnostics_.set_status(service::Level::kWarn, "initial policy not admissible from every probed start");
+  // Training proper: its own episodes (probe episodes still in flight end now) from the first
+  // start of the seeded sequence, as without a probe.
+  scheduler_.set_episode_duration(params_.episode_duration);
+  scheduler_.restart_starts();
+  first_training_episode_ = scheduler_.next_episode();
+}
+
 int LearnerNode::run()
 {
   started_at_ = std::chrono::steady_clock::now();
@@ -122,6 +148,11 @@ int LearnerNode::run()
       write_checkpoint();
       publish_policy();
       phase = "collecting";
+      if (params_.training && params_.probe.episodes > 0 && learner_.iteration() == 0) {
+        start_probe();
+        phase = "probing";
+        publish_status(phase);
+      }
     }
     // Samples: the episode bookkeeping sees every one; the learner keeps the on-policy ones. A full
     // batch is evaluated before the next sample is offered, so which samples enter a batch depends
@@ -131,7 +162,22 @@ int LearnerNode::run()
       while (!samples_.empty() && !learner_.batch_ready()) {
         auto [vehicle, sample] = samples_.front();
         samples_.pop_front();
-        if (params_.training) scheduler_.on_sample(vehicle, sample);
+        if (params_.training) {
+          const bool active = scheduler_.active_episode(vehicle) == sample.episode();
+          const std::uint64_t cut_before = scheduler_.episodes_cut();
+          const bool ended = scheduler_.on_sample(vehicle, sample);
+          if (probing_) {
+            if (active) probe_.add(vehicle, sample);
+            if (ended) probe_.finish(vehicle, sample.episode(), scheduler_.episodes_cut() > cut_before);
+            if (probe_.done()) {
+              end_probe();
+              phase = "collecting";
+              publish_status(phase);
+            }
+            continue;
+          }
+          if (sample.episode() < first_training_episode_) continue;  // flown during the probe
+        }
         learner_.add_sample(sample);
       }
       if (!learner_.batch_ready()) break;

@@ -23,6 +23,7 @@
 #include "curvetrack_msgs/Policy.h"
 #include "curvetrack_msgs/SimCommand.h"
 #include "dds/node.hpp"
+#include "learner/admissibility_probe.hpp"
 #include "learner/episode_scheduler.hpp"
 #include "service/diagnostics.hpp"
 
@@ -47,6 +48,9 @@ class LearnerNode {
   void publish_status(const std::string& phase);
   void write_checkpoint();
   double eta() const;
+  // The training's first step: the admissibility probe of the initial policy (iteration 0 only).
+  void start_probe();
+  void end_probe();
 
   dds::Node& node_;
   LearnerParams params_;
@@ -66,6 +70,9 @@ class LearnerNode {
   std::chrono::steady_clock::time_point started_at_;
   int iteration_at_start_ = 0;
   std::uint64_t refused_batches_ = 0;
+  AdmissibilityProbe probe_;
+  bool probing_ = false;
+  std::uint32_t first_training_episode_ = 0;  // samples of earlier (probe) episodes are not learnt from
 };
 
 }  // namespace curvetrack::learner

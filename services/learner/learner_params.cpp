@@ -39,6 +39,13 @@ config::Schema LearnerParams::schema()
   s.add_int("seed", 1, "1", "training: seed of the initial errors").min(0);
   s.add_double("reset_retry", 2.0, "s", "training: resend a reset not acknowledged within this wall time").greater_than(0.0);
   s.add_bool("exit_when_done", true, "exit once converged or at max_iterations (ends an experiment phase)");
+  const ProbeSettings probe;
+  s.add_int("probe.episodes", probe.episodes, "1",
+            "training: episodes flown with the initial policy before learning, to report the fraction that converge (0 = none)")
+      .range(0, 100000);
+  s.add_double("probe.duration", probe.duration, "s", "training: sim time of one probe episode").greater_than(0.0);
+  s.add_double("probe.y_tolerance", probe.y_tolerance, "m", "probe: converged when |y_e| stays below this ...").greater_than(0.0);
+  s.add_double("probe.hold", probe.hold, "s", "... for the last probe.hold seconds of the episode (< probe.duration)").greater_than(0.0);
   return s;
 }
 
@@ -91,6 +98,12 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
   l.seed = static_cast<std::uint64_t>(p.get_int("seed"));
   l.reset_retry = p.get_double("reset_retry");
   l.exit_when_done = p.get_bool("exit_when_done");
+  l.probe.episodes = static_cast<int>(p.get_int("probe.episodes"));
+  l.probe.duration = p.get_double("probe.duration");
+  l.probe.y_tolerance = p.get_double("probe.y_tolerance");
+  l.probe.hold = p.get_double("probe.hold");
+  l.probe.cut_radius = l.cut_radius;
+  if (!(l.probe.hold < l.probe.duration)) throw p.error("probe.hold", "must be shorter than probe.duration");
   return l;
 }
 

@@ -6,6 +6,7 @@
 
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
+#include "learner/admissibility_probe.hpp"
 #include "learning/policy_evaluation.hpp"
 #include "learning/tracking_evaluation.hpp"
 
@@ -37,6 +38,7 @@ struct LearnerParams {
   std::uint64_t seed = 1;
   double reset_retry = 2.0;                   // [s] wall: resend a reset not acknowledged by sim/episode
   bool exit_when_done = true;                 // exit after convergence / max_iterations
+  ProbeSettings probe;                        // training: admissibility probe of the initial policy first
 
   static config::Schema schema();
   static LearnerParams from(const config::ParameterSet& p);

@@ -67,7 +67,7 @@ HIL = {
 }
 FULL = {"duration": 200.0, "learner": {}, "controller_training": {}}
 QUICK = {"duration": 40.0,
-         "learner": {"batch_size": 200, "max_iterations": 6},
+         "learner": {"batch_size": 200, "max_iterations": 6, "probe.episodes": 3},
          "controller_training": {"sample_spacing": 0.0}}
 
 
@@ -349,6 +349,7 @@ def main(argv):
     try:
         # Phase 1 ---------------------------------------------------------------------------------------
         iterations = None
+        probe = None
         if args.policy:
             policy = os.path.abspath(args.policy)
             say("[experiment] phase 1 skipped: evaluating %s" % policy)
@@ -359,7 +360,7 @@ def main(argv):
                     os.remove(os.path.join(out, stale))  # a fresh training, never a resumed one
             say("[experiment] phase 1 (learning, kinematic sim, training path) started %s" % stamp())
             t0 = time.monotonic()
-            echo = lambda line: ("learner: iteration" in line or "learner: converged" in line or
+            echo = lambda line: ("learner: iteration" in line or "learner: converged" in line or "learner: prob" in line or
                                  "learner: stopped" in line or "learner: wrote" in line or important(line))
             code = launch(training_launch(out, mode), "phase1_training", echo)
             walls["phase 1 (learning)"] = time.monotonic() - t0
@@ -367,6 +368,9 @@ def main(argv):
                 raise PhaseFailed("phase 1 failed (launcher exit %d): see %s" % (code, os.path.join(out, "logs", "phase1_training.log")))
             checkpoint = read_yaml(os.path.join(out, "learner_checkpoint.yaml"))
             iterations = checkpoint.get("iteration")
+            with open(os.path.join(out, "logs", "phase1_training.log"), errors="replace") as log:
+                found = re.search(r"learner: probe: the initial policy (.*)", log.read())
+            probe = found.group(1).strip() if found else None
             say("[experiment] phase 1 done %s: %.1f s wall%s -> %s" % (
                 stamp(), walls["phase 1 (learning)"], ", %s iterations" % iterations if iterations is not None else "", policy))
 
@@ -419,11 +423,11 @@ def main(argv):
         if os.path.isfile(policy):
             shutil.copyfile(policy, os.path.join(report_dir, "trained_policy.yaml"))
         rows = read_metrics(os.path.join(report_dir, "metrics.csv"))
-        write_readme(os.path.join(report_dir, "README.md"), args, command, started_utc, walls, iterations,
+        write_readme(os.path.join(report_dir, "README.md"), args, command, started_utc, walls, iterations, probe,
                      pose, mode, summaries, rows, out)
         with open(os.path.join(out, "run.json"), "w") as f:  # the run's facts, machine-readable
             json.dump({"command": command, "started_utc": started_utc.isoformat(), "quick": args.quick,
-                       "wall_s": walls, "iterations": iterations, "initial_pose": pose, "hil": HIL,
+                       "wall_s": walls, "iterations": iterations, "probe": probe, "initial_pose": pose, "hil": HIL,
                        "duration_s": mode["duration"]}, f, indent=2)
         say("[experiment] report done %s: %.1f s wall -> %s" % (stamp(), walls["report"], os.path.join(report_dir, "report.md")))
         for r in rows:
@@ -465,7 +469,7 @@ def machine():
     return "%s, %d cores, %s (load average %s at the end)" % (platform.node() or "?", os.cpu_count() or 0, cpu, load)
 
 
-def write_readme(path, args, command, started, walls, iterations, pose, mode, summaries, rows, out):
+def write_readme(path, args, command, started, walls, iterations, probe, pose, mode, summaries, rows, out):
     quick = args.quick
     lines = []
     lines.append("# The paper experiment%s" % (" — QUICK smoke run (not the full experiment)" if quick else ""))
@@ -499,6 +503,8 @@ def write_readme(path, args, command, started, walls, iterations, pose, mode, su
                              dict(mode["learner"], **mode["controller_training"]).items()))) if quick else
                          ", batch 2000, sample spacing 0.5 s, relative tolerance 0.01, at most 30 iterations",
                          iterations if iterations is not None else "?"))
+        if probe:
+            lines.append("* **Admissibility probe** (ALGORITHM.md section 7, before training): the initial LQR policy %s." % probe)
     lines.append("* **Phase 2 (evaluation)**: `curvetrack-sim` 6-DOF fixed wing (successive-loop-closure autopilot) in "
                  "lockstep, the lighter airframe variant that can fly the HIL box (mass 7.0 kg, airspeed_min 11 m/s, "
                  "design airspeed 15 m/s; the published 13.5 kg Aerosonde cannot fly below 14.5 m/s: docs/aircraft.md), "

@@ -119,12 +119,19 @@ TEST(Flight, ShortTrainingPublishesVersionsTheControllerApplies)
   auto plan = planner();
   auto ctrl = controller();
   auto learner = start("curvetrack-learner", {"-p", "training:=true", "-p", "batch_size:=40", "-p", "max_iterations:=3", "-p",
-                                              "episode_duration:=5.0", "-p", "tolerance:=1e-12", "-p", "seed:=3", "-p", "reset_retry:=0.2"});
+                                              "episode_duration:=5.0", "-p", "tolerance:=1e-12", "-p", "seed:=3", "-p", "reset_retry:=0.2",
+                                              "-p", "probe.episodes:=3", "-p", "probe.duration:=8.0", "-p", "probe.hold:=2.0"});
   auto sim = kinematic_sim(0.0);
   const auto rc = learner->wait_for_exit(60s);
   ASSERT_TRUE(rc.has_value()) << learner->describe() << ctrl->describe() << sim->describe();
   EXPECT_EQ(*rc, 0) << learner->describe();
-  EXPECT_NE(learner->output().find("iteration 3 version 4"), std::string::npos) << learner->output();
+  // First the admissibility probe of the initial policy, then the iterations.
+  const std::string out = learner->output();
+  const auto probe_at = out.find("learner: probe: the initial policy converged from ");
+  ASSERT_NE(probe_at, std::string::npos) << out;
+  EXPECT_NE(out.find(" of 3 starts", probe_at), std::string::npos) << out;
+  EXPECT_LT(probe_at, out.find("iteration 1 version 2")) << out;
+  EXPECT_NE(out.find("iteration 3 version 4"), std::string::npos) << out;
   ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version == 4; }, 10s)) << ctrl->describe();
   {
     std::lock_guard<std::mutex> lock(obs.mutex());

@@ -108,8 +108,10 @@ TEST(ReplayLearning, ReplayedSamplesGiveTheLiveRunsWeights)
   auto plan = start("curvetrack-planner", {"--ns", "/uav1", "-p", "path_file:=" + kTrainingPath});
   auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "-p", "use_sim_time:=true", "-p", "kind:=irl"});
   ASSERT_TRUE(recorder->wait_for_output("matched /uav1/learning/samples publishers 1", 20s)) << recorder->describe() << ctrl->describe();
+  // No admissibility probe: a learner fed from a recording cannot tell the probe's samples (of the
+  // initial version) from the first batch's.
   auto live = start("curvetrack-learner", learning_params(live_policy, {"-p", "training:=true", "-p", "episode_duration:=5.0", "-p",
-                                                                       "seed:=3", "-p", "reset_retry:=0.2"}));
+                                                                       "seed:=3", "-p", "reset_retry:=0.2", "-p", "probe.episodes:=0"}));
   ASSERT_TRUE(live->wait_for_output("starting at iteration 0", 20s)) << live->describe();
   ASSERT_TRUE(recorder->wait_for_output("matched /uav1/learning/policy publishers 1", 20s)) << recorder->describe();
   auto sim = start("curvetrack-sim", {"--ns", "/uav1", "-p", "mode:=lockstep", "-p", "model:=kinematic", "-p", "publish_state:=true", "-p",

@@ -5,6 +5,9 @@
 #include <fstream>
 
 #include "control/irl_controller.hpp"
+#include "learner/admissibility_probe.hpp"
+#include "config/parameter_set.hpp"
+#include "core/input_error.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/episode_scheduler.hpp"
 #include "learner/learner.hpp"
@@ -269,4 +272,120 @@ TEST(PolicyLearner, RelativeToleranceIsScaleFree)
   ASSERT_TRUE(l.update().accepted);
   EXPECT_TRUE(l.converged());
   EXPECT_TRUE(l.done());
+}
+
+namespace {
+
+// A probe sample of `episode` over [t - 0.1, t] with y_e going from y0 to y1 (x_e = 0).
+msg::IrlSample probe_sample(std::uint32_t episode, double t, double y0, double y1, double x = 0.0)
+{
+  learning::IrlSample s;
+  s.policy_version = 1;
+  s.e_start = Eigen::Vector3d(x, y0, 0.0);
+  s.e_end = Eigen::Vector3d(x, y1, 0.0);
+  s.interval = 0.1;
+  return to_message(s, episode, t);
+}
+
+learner::ProbeSettings probe_settings(int episodes)
+{
+  learner::ProbeSettings p;
+  p.episodes = episodes;
+  p.duration = 40.0;
+  p.y_tolerance = 2.0;
+  p.hold = 10.0;
+  return p;
+}
+
+}  // namespace
+
+TEST(AdmissibilityProbe, ClassifiesConvergedCrossingAndCutEpisodes)
+{
+  learner::AdmissibilityProbe probe(probe_settings(3));
+  // Episode 1: from 40 m off, within 2 m after 20 s, and stays there: converged.
+  for (int k = 1; k <= 400; ++k) {
+    const double t = 0.1 * k, y = std::max(0.5, 40.0 - 2.0 * t);
+    probe.add("/uav1", probe_sample(1, t, y, y));
+  }
+  probe.finish("/uav1", 1, false);
+  // Episode 2: crosses the path at 20 s but is 3 m off again 5 s before the end: not converged.
+  for (int k = 1; k <= 400; ++k) {
+    const double t = 0.1 * k, y = (k >= 340 && k <= 360) ? 3.0 : std::max(0.5, 40.0 - 2.0 * t);
+    probe.add("/uav2", probe_sample(2, t, y, y));
+  }
+  probe.finish("/uav2", 2, false);
+  EXPECT_FALSE(probe.done());
+  // Episode 3: leaves the compact set and is cut.
+  for (int k = 1; k <= 50; ++k) probe.add("/uav1", probe_sample(3, 0.1 * k, 10.0, 10.0, 10.0 * k));
+  probe.finish("/uav1", 3, true);
+  ASSERT_TRUE(probe.done());
+  EXPECT_EQ(probe.result().probed, 3);
+  EXPECT_EQ(probe.result().converged, 1);
+  EXPECT_EQ(probe.result().bounded, 2);
+  EXPECT_NEAR(probe.result().fraction_converged(), 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(probe.result().describe(), "converged from 1 of 3 starts (33 %), 2 of 3 bounded");
+}
+
+TEST(AdmissibilityProbe, IgnoresLateSamplesEmptyEpisodesAndEpisodesAfterTheLast)
+{
+  learner::AdmissibilityProbe probe(probe_settings(1));
+  probe.finish("/uav1", 7, false);  // no samples: not counted
+  EXPECT_EQ(probe.result().probed, 0);
+  for (int k = 1; k <= 400; ++k) probe.add("/uav1", probe_sample(1, 0.1 * k, 0.5, 0.5));
+  probe.finish("/uav1", 1, false);
+  probe.add("/uav1", probe_sample(1, 40.1, 50.0, 50.0));  // after its end: ignored
+  probe.finish("/uav1", 1, false);                        // twice: counted once
+  for (int k = 1; k <= 400; ++k) probe.add("/uav1", probe_sample(2, 0.1 * k, 0.5, 0.5));
+  probe.finish("/uav1", 2, false);  // beyond probe.episodes
+  EXPECT_EQ(probe.result().probed, 1);
+  EXPECT_EQ(probe.result().converged, 1);
+}
+
+TEST(AdmissibilityProbe, AnEpisodeShorterThanTheHoldDoesNotConvergeAndNonFiniteErrorsAreUnbounded)
+{
+  learner::AdmissibilityProbe probe(probe_settings(2));
+  for (int k = 1; k <= 50; ++k) probe.add("/uav1", probe_sample(1, 0.1 * k, 0.5, 0.5));  // 5 s < hold
+  probe.finish("/uav1", 1, false);
+  for (int k = 1; k <= 400; ++k) probe.add("/uav1", probe_sample(2, 0.1 * k, 0.5, k == 200 ? NAN : 0.5));
+  probe.finish("/uav1", 2, false);
+  EXPECT_EQ(probe.result().converged, 0);
+  EXPECT_EQ(probe.result().bounded, 1);
+}
+
+TEST(AdmissibilityProbe, SettingsAreValidated)
+{
+  auto bad = [](auto change) {
+    learner::ProbeSettings p = probe_settings(1);
+    change(p);
+    return p;
+  };
+  EXPECT_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.episodes = -1; })), std::invalid_argument);
+  EXPECT_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.hold = 40.0; })), std::invalid_argument);
+  EXPECT_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.y_tolerance = 0.0; })), std::invalid_argument);
+  EXPECT_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.duration = NAN; })), std::invalid_argument);
+  EXPECT_NO_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.episodes = 0; })));
+}
+
+TEST(LearnerParams, ProbeKeysAreReadAndAHoldNotShorterThanTheEpisodeIsRefusedByName)
+{
+  config::ParameterSet p(learner::LearnerParams::schema());
+  const config::Origin o{"learner.yaml", 7};
+  const learner::LearnerParams d = learner::LearnerParams::from(p);
+  EXPECT_EQ(d.probe.episodes, learner::ProbeSettings{}.episodes);
+  EXPECT_DOUBLE_EQ(d.probe.cut_radius, d.cut_radius);
+  p.set("probe.episodes", std::int64_t{4}, o);
+  p.set("probe.duration", 30.0, o);
+  p.set("cut_radius", 200.0, o);
+  const learner::LearnerParams l = learner::LearnerParams::from(p);
+  EXPECT_EQ(l.probe.episodes, 4);
+  EXPECT_DOUBLE_EQ(l.probe.duration, 30.0);
+  EXPECT_DOUBLE_EQ(l.probe.cut_radius, 200.0);
+  EXPECT_THROW(p.set("probe.episodes", std::int64_t{-1}, o), InputError);
+  p.set("probe.hold", 30.0, o);
+  try {
+    learner::LearnerParams::from(p);
+    ADD_FAILURE() << "hold == duration accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("probe.hold"), std::string::npos) << e.what();
+  }
 }
