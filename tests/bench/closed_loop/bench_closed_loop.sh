@@ -1,15 +1,16 @@
 #!/bin/sh
 # Lockstep closed-loop rate of sim + estimator + controller (+ planner) over Fast DDS, in steps/s.
 #   tests/bench/closed_loop/bench_closed_loop.sh [BIN_DIR] [STEPS] [MODEL] [WITH_ESTIMATOR]
-# BIN_DIR defaults to build/bin, STEPS to 20000, MODEL to kinematic (or fixed_wing), WITH_ESTIMATOR
+# BIN_DIR defaults to build/bin, STEPS to 20000, MODEL to fixed_wing (or kinematic), WITH_ESTIMATOR
 # to 1 (0: the sim publishes the state itself, the training set-up). Prints the sim's run summary
-# (steps, wall_time, steps_per_second, lockstep timeouts). Not run by ctest: a measurement.
+# (steps, wall_time, steps_per_second, lockstep timeouts) and the thread wake-ups per step of the
+# controller and estimator. Not run by ctest: a measurement (KEEP_LOGS=DIR keeps the logs).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../.." && pwd)
 bin=${1:-$repo/build/bin}
 steps=${2:-20000}
-model=${3:-kinematic}
+model=${3:-fixed_wing}
 with_estimator=${4:-1}
 out=$(mktemp -d)
 pids=""
@@ -38,3 +39,17 @@ fi
     -p summary_file:="$out/summary.yaml" >"$out/sim.log" 2>&1
 echo "model: $model  estimator: $with_estimator  steps: $steps  (ROS_DOMAIN_ID $ROS_DOMAIN_ID)"
 cat "$out/summary.yaml"
+# Thread wake-ups (voluntary context switches of all threads, start-up included) per step: what a
+# lockstep step costs besides computation.
+wakeups() {
+  total=0
+  for status in /proc/"$1"/task/*/status; do
+    n=$(awk '/^voluntary_ctxt_switches/ {print $2}' "$status" 2>/dev/null || echo 0)
+    total=$((total + ${n:-0}))
+  done
+  awk -v t="$total" -v s="$steps" 'BEGIN { printf "%.2f", t / s }'
+}
+set -- $pids
+printf 'wakeups_per_step: {controller: %s' "$(wakeups "$2")"
+[ "$with_estimator" = 1 ] && printf ', estimator: %s' "$(wakeups "$3")"
+printf '}\n'
