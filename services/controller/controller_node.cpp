@@ -54,7 +54,11 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
   state_sub_ = node_.create_subscription<msg::VehicleState>("state", dds::QosPreset::reliable_durable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool was_safe = logic_.in_safe_mode();
-    if (auto out = logic_.on_state(m)) {
+    const std::int64_t rejected_before = logic_.counters().rejected_states;
+    auto out = logic_.on_state(m);
+    if (logic_.counters().rejected_states > rejected_before)
+      log_once("state:non-finite", node_.resolve_topic_name("state") + " sample rejected: non-finite x, y or heading (counted as rejected_states; no command)");
+    if (out) {
       publish(*out);
       if (was_safe) {
         std::cout << "controller: state is back, leaving the safe command" << std::endl;
