@@ -163,11 +163,14 @@ PolicyDecision OnboardController::offer_policy(const msg::Policy& m, std::string
   return decide(PolicyDecision::kApplied, "version " + std::to_string(m.version()));
 }
 
-void OnboardController::restart_vtp(double s0, double t0)
+void OnboardController::restart_vtp(double s0, std::int64_t t0_ns)
 {
   if (!path_) return;
   const double s = path_->closed() ? s0 : std::clamp(s0, 0.0, path_->length());
-  vtp_.emplace(*path_, v_d_, s, t0);
+  // The VTP runs on the time since its start, taken in integer nanoseconds: the same flight from
+  // another start time gives the same doubles (reproducible lockstep episodes).
+  vtp_.emplace(*path_, v_d_, s, 0.0);
+  vtp_t0_ns_ = t0_ns;
   if (law_) law_->reset();
 }
 
@@ -185,7 +188,7 @@ bool OnboardController::on_episode(const msg::EpisodeStart& m)
   ++counters_.episodes;
   double s0 = m.s0();
   if (m.kind() == 0) s0 = path_->nearest(m.x(), m.y());  // a pose reset: the VTP starts abeam the vehicle
-  restart_vtp(s0, seconds(t_r));
+  restart_vtp(s0, t_r);
   close_interval(interval_open_);
   have_next_interval_ = false;
   return have_state_ && last_stamp_ns_ >= t_r;
@@ -278,10 +281,9 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   last_stamp_ns_ = t_ns;
   have_state_ = true;
   safe_mode_ = false;
-  const double t = seconds(t_ns);
-  if (!vtp_) restart_vtp(path_->nearest(m.x(), m.y()), t);
+  if (!vtp_) restart_vtp(path_->nearest(m.x(), m.y()), t_ns);
 
-  const path::VtpState ref = vtp_->at(t);
+  const path::VtpState ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
   control::ControlContext ctx;
   ctx.vehicle = {m.x(), m.y(), heading};
   ctx.vtp = ref.point;

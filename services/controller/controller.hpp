@@ -110,7 +110,7 @@ class OnboardController {
  private:
   std::optional<StepOutput> step(const curvetrack_msgs::msg::VehicleState& msg, bool recomputing);
   void rebuild_controller();
-  void restart_vtp(double s0, double t0);
+  void restart_vtp(double s0, std::int64_t t0_ns);
   void close_interval(bool count_drop);
   curvetrack_msgs::msg::ControlCommand make_safe(std::int64_t now_ns, const char* label = "safe");
 
@@ -126,6 +126,7 @@ class OnboardController {
   InputBox box_;
   std::unique_ptr<control::Controller> law_;
   std::optional<path::VirtualTargetPoint> vtp_;
+  std::int64_t vtp_t0_ns_ = 0;  // the VTP's start: it is evaluated at t - t0
 
   // Episode
   std::uint32_t episode_ = 0;

@@ -90,6 +90,7 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
   for (auto& [name, v] : vehicles_) {
     if (!v.path) continue;
     if (v.want_new) {
+      if (held_) continue;
       // Open paths: keep the VTP from running off the end during the episode.
       const learning::TrackingStart start = v.sampler->next(v.path->closed() ? 0.0 : v.v_d * episode_duration_);
       msg::SimCommand c;

@@ -41,6 +41,10 @@ class EpisodeScheduler {
   void restart_starts();
   // Episodes requested from now on last this long (the admissibility probe flies longer ones).
   void set_episode_duration(double seconds) { episode_duration_ = seconds; }
+  // While held, due() starts no new episode (the learner waits for the controller to fly a newly
+  // published version before restarting the starts: reproducible batches).
+  void hold(bool held) { held_ = held; }
+  bool held() const { return held_; }
 
   std::uint32_t next_episode() const { return next_episode_; }
   std::uint64_t episodes_started() const { return started_; }
@@ -71,6 +75,7 @@ class EpisodeScheduler {
   std::map<std::string, Vehicle> vehicles_;
   std::uint64_t started_ = 0;
   std::uint64_t cut_ = 0;
+  bool held_ = false;
 };
 
 }  // namespace curvetrack::learner

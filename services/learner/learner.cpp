@@ -6,6 +6,7 @@
 
 #include "learning/policy_evaluation.hpp"
 #include "learning/policy_iteration.hpp"
+#include "time/time_point.hpp"
 
 namespace curvetrack::learner {
 
@@ -66,9 +67,31 @@ bool PolicyLearner::add_sample(const curvetrack_msgs::msg::IrlSample& m)
   s.rho = m.rho();
   s.interval = m.interval();
   if (!(s.interval > 0.0)) return drop();
+  if (params_.fixed_starts) {
+    // A version learns only from episodes begun under it: the tail of an episode that an earlier
+    // version started, flown after the switch, would make the batch depend on when the switch
+    // landed. Decided from the samples alone, so a replay decides the same.
+    if (m.policy_version() != version_) {
+      last_foreign_episode_ = std::max(last_foreign_episode_, m.episode());
+      return drop();
+    }
+    if (m.episode() <= last_foreign_episode_) return drop();
+  }
   const double cut = params_.cut_radius;  // the compact set of the paper: data outside is cut off
-  if (std::abs(s.e_start.x()) > cut || std::abs(s.e_start.y()) > cut || std::abs(s.e_end.x()) > cut || std::abs(s.e_end.y()) > cut)
-    return drop();
+  const bool outside =
+      std::abs(s.e_start.x()) > cut || std::abs(s.e_start.y()) > cut || std::abs(s.e_end.x()) > cut || std::abs(s.e_end.y()) > cut;
+  if (params_.fixed_starts && m.episode() != 0) {
+    // Only the episode's window (episode_duration from its first sample, until a cut) is learnt
+    // from, as the episode scheduler ends it: what the vehicle flies until the next reset lands
+    // depends on timing.
+    const double end = time::to_seconds(time::from_idl(m.header().stamp()));
+    auto [it, fresh] = episode_windows_.try_emplace(m.episode(), EpisodeWindow{end - s.interval, false});
+    if (fresh) episode_windows_.erase(episode_windows_.begin(), episode_windows_.lower_bound(last_foreign_episode_));
+    EpisodeWindow& w = it->second;
+    if (w.closed || end - w.start > params_.episode_duration + 1e-6) return drop();
+    if (outside) w.closed = true;
+  }
+  if (outside) return drop();
   if (!batch_.add(s)) return drop();
   return true;
 }

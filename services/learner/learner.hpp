@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <chrono>
+#include <map>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -84,6 +85,12 @@ class PolicyLearner {
   bool converged_ = false;
   bool failed_ = false;
   int refused_in_row_ = 0;
+  std::uint32_t last_foreign_episode_ = 0;  // fixed_starts: newest episode seen flown by another version
+  struct EpisodeWindow {
+    double start;  // first sample's interval start [s]
+    bool closed;   // cut: nothing more of it is learnt from
+  };
+  std::map<std::uint32_t, EpisodeWindow> episode_windows_;  // fixed_starts
   std::uint64_t received_ = 0;
   std::uint64_t dropped_ = 0;
   double last_delta_ = 0.0;

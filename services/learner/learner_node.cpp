@@ -96,6 +96,16 @@ void LearnerNode::write_checkpoint()
   }
 }
 
+void LearnerNode::await_switch()
+{
+  // fixed_starts: no new episode until a sample shows the controller flying the version just
+  // published; then the starts restart (see the sample loop). Single vehicle: the batches, hence
+  // the weights, are the same run after run.
+  if (!(params_.training && params_.fixed_starts)) return;
+  awaiting_version_ = learner_.version();
+  scheduler_.hold(true);
+}
+
 void LearnerNode::start_probe()
 {
   probing_ = true;
@@ -147,6 +157,7 @@ int LearnerNode::run()
                 << ", rule " << learning::to_string(params_.rule) << ", batch " << params_.batch_size << ")" << std::endl;
       write_checkpoint();
       publish_policy();
+      await_switch();
       phase = "collecting";
       if (params_.training && params_.probe.episodes > 0 && learner_.iteration() == 0) {
         start_probe();
@@ -163,6 +174,12 @@ int LearnerNode::run()
         auto [vehicle, sample] = samples_.front();
         samples_.pop_front();
         if (params_.training) {
+          if (awaiting_version_ != 0 && sample.policy_version() == awaiting_version_) {
+            // The controller flies the new version: its episodes start now, from the first start.
+            awaiting_version_ = 0;
+            scheduler_.hold(false);
+            scheduler_.restart_starts();
+          }
           const bool active = scheduler_.active_episode(vehicle) == sample.episode();
           const std::uint64_t cut_before = scheduler_.episodes_cut();
           const bool ended = scheduler_.on_sample(vehicle, sample);
@@ -197,7 +214,7 @@ int LearnerNode::run()
       // one a controller already flies (it would reject it and every later sample would be dropped).
       write_checkpoint();
       publish_policy();
-      if (params_.training && params_.fixed_starts) scheduler_.restart_starts();
+      await_switch();
       std::cout << line << std::endl;
       publish_status(phase);
       phase = "collecting";

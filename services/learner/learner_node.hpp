@@ -51,6 +51,7 @@ class LearnerNode {
   // The training's first step: the admissibility probe of the initial policy (iteration 0 only).
   void start_probe();
   void end_probe();
+  void await_switch();
 
   dds::Node& node_;
   LearnerParams params_;
@@ -73,6 +74,7 @@ class LearnerNode {
   AdmissibilityProbe probe_;
   bool probing_ = false;
   std::uint32_t first_training_episode_ = 0;  // samples of earlier (probe) episodes are not learnt from
+  std::uint32_t awaiting_version_ = 0;        // fixed_starts: published, not yet seen flown
 };
 
 }  // namespace curvetrack::learner

@@ -154,6 +154,38 @@ TEST(Flight, ShortTrainingPublishesVersionsTheControllerApplies)
   stop(plan);
 }
 
+// With fixed_starts the learner restarts the starts only once the controller flies the new version,
+// and learns only from episodes begun under it: a single-vehicle lockstep training is reproducible.
+TEST(Flight, LockstepTrainingWithFixedStartsIsReproducible)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner");
+  const std::string dir = curvetrack::test::make_temp_dir("reproducible-training");
+  auto train = [&](const std::string& name) {
+    const std::string policy = dir + "/" + name + ".yaml";
+    auto plan = planner();
+    auto ctrl = controller();
+    auto learner = start("curvetrack-learner", {"-p", "training:=true", "-p", "fixed_starts:=true", "-p", "batch_size:=40", "-p",
+                                                "max_iterations:=3", "-p", "episode_duration:=4.0", "-p", "tolerance:=1e-12", "-p",
+                                                "seed:=5", "-p", "reset_retry:=0.2", "-p", "probe.episodes:=2", "-p",
+                                                "probe.duration:=6.0", "-p", "probe.hold:=2.0", "-p", "output_policy:=" + policy});
+    auto sim = kinematic_sim(0.0);
+    const auto rc = learner->wait_for_exit(60s);
+    EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << ctrl->describe() << sim->describe();
+    stop(sim);
+    stop(ctrl);
+    stop(plan);
+    std::ifstream in(policy);
+    std::string line, weights;
+    while (std::getline(in, line))
+      if (line.rfind("weights:", 0) == 0) weights = line;
+    return weights;
+  };
+  const std::string a = train("a"), b = train("b");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b) << "two trainings with the same settings learnt different weights";
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
 // 3. Bad policies (NaN weight, wrong size, older version) are rejected and counted; the
 // controller keeps flying.
 TEST(Flight, BadPoliciesAreRejectedAndCounted)

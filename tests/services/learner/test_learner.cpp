@@ -389,3 +389,52 @@ TEST(LearnerParams, ProbeKeysAreReadAndAHoldNotShorterThanTheEpisodeIsRefusedByN
     EXPECT_NE(std::string(e.what()).find("probe.hold"), std::string::npos) << e.what();
   }
 }
+
+TEST(PolicyLearner, WithFixedStartsAVersionLearnsOnlyFromEpisodesBegunUnderIt)
+{
+  learner::LearnerParams p = small_params();
+  p.fixed_starts = true;
+  learner::PolicyLearner l(p);
+  l.start(19.0, InputBox{});
+  msg::IrlSample s = fly_samples(l, 1, 3).front();  // version 1
+  auto in_episode = [&](std::uint32_t version, std::uint32_t episode) {
+    msg::IrlSample m = s;
+    m.policy_version(version);
+    m.episode(episode);
+    return m;
+  };
+  EXPECT_TRUE(l.add_sample(in_episode(1, 3)));
+  // Episode 5 was begun (and partly flown) by version 0: its version-1 tail is not learnt from ...
+  EXPECT_FALSE(l.add_sample(in_episode(0, 5)));
+  EXPECT_FALSE(l.add_sample(in_episode(1, 5)));
+  EXPECT_FALSE(l.add_sample(in_episode(1, 4)));
+  // ... the next episode is.
+  EXPECT_TRUE(l.add_sample(in_episode(1, 6)));
+  // Without fixed_starts every on-policy sample counts.
+  learner::PolicyLearner free(small_params());
+  free.start(19.0, InputBox{});
+  EXPECT_FALSE(free.add_sample(in_episode(0, 5)));
+  EXPECT_TRUE(free.add_sample(in_episode(1, 5)));
+}
+
+TEST(EpisodeScheduler, AHeldSchedulerStartsNoEpisodeButResendsAnUnacknowledgedReset)
+{
+  using Clock = std::chrono::steady_clock;
+  learner::EpisodeScheduler a(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  ASSERT_EQ(a.set_path("/uav1", path_message()), "");
+  a.hold(true);
+  EXPECT_TRUE(a.due(Clock::now()).empty());
+  a.hold(false);
+  const auto first = a.due(Clock::now());
+  ASSERT_EQ(first.size(), 1u);
+  a.hold(true);
+  const auto resent = a.due(Clock::now() + std::chrono::seconds(2));  // not acknowledged within reset_retry
+  ASSERT_EQ(resent.size(), 1u);
+  EXPECT_EQ(resent.front().episode(), first.front().episode());
+  a.restart_starts();
+  EXPECT_TRUE(a.due(Clock::now() + std::chrono::seconds(4)).empty());
+  a.hold(false);
+  const auto next = a.due(Clock::now() + std::chrono::seconds(4));
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next.front().episode(), first.front().episode() + 1);
+}
