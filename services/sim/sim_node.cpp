@@ -314,12 +314,20 @@ void SimNode::wait_for_peers()
       ok = matched([&](auto t) { return io.airspeed->wait_for_subscribers(1, t); }) && ok;
       ok = matched([&](auto t) { return clock_pub_->wait_for_subscribers(1, t); }) && ok;
     }
+    // The step-0 EpisodeStart (latched) must reach the loop before step 0: a controller that gets
+    // it after its first states anchors its VTP elsewhere, an estimator resets after fusing. Every
+    // peer of the loop listens to sim/episode: the controllers and (no publish_state) the sensor readers.
+    const std::size_t loop_peers = io.command_sub->matched_count() + (io.state || !io.gnss ? 0 : io.gnss->matched_count());
+    ok = matched([&](auto t) { return io.episode_pub->wait_for_subscribers(loop_peers, t); }) && ok;
     if (!ok) {
       std::cerr << "curvetrack-sim: " << sim_.vehicle_name(i)
                 << ": peers not all matched within startup_timeout; starting anyway" << std::endl;
     }
     if (dds::Shutdown::requested()) return;
   }
+  // These were the writers' sides of discovery; a reader accepts samples once its side has matched
+  // too (a latched sample refused before that is repaired only at the next heartbeat, 0.1 s).
+  dds::Shutdown::wait_for(std::chrono::milliseconds(200));
 }
 
 void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
