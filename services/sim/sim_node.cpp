@@ -444,7 +444,7 @@ int SimNode::run_lockstep()
   auto last_diag = Clock::now();
   while (!finished_) {
     // In slices, so a SIGINT/SIGTERM and the diagnostics are served without a callback into this object.
-    command_cv_.wait_for(lock, std::chrono::milliseconds(50));
+    command_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished_ || (step_open_ && step_idle_); });
     const auto now = Clock::now();
     if (now - last_diag > std::chrono::milliseconds(200)) {
       update_diagnostics();
