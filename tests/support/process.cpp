@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,8 +21,25 @@ namespace curvetrack::test {
 
 int test_domain_id()
 {
-  if (const char* forced = std::getenv("CURVETRACK_TEST_DOMAIN_ID")) return std::atoi(forced);
-  return 20 + static_cast<int>(getpid() % 200);
+  // 200 domains (20-219) for the test processes ctest runs in parallel. The pid picks where to
+  // start; an flock on /tmp/curvetrack-test-domain-N.lock, held (fd left open, not inherited) until
+  // this process exits, makes the choice exclusive: two tests whose pids differ by a multiple of
+  // 200 once shared a domain and flew each other's vehicles.
+  static const int id = [] {
+    if (const char* forced = std::getenv("CURVETRACK_TEST_DOMAIN_ID")) return std::atoi(forced);
+    constexpr int kFirst = 20, kCount = 200;
+    const int start = static_cast<int>(getpid() % kCount);
+    for (int k = 0; k < kCount; ++k) {
+      const int domain = kFirst + (start + k) % kCount;
+      const std::string lock = "/tmp/curvetrack-test-domain-" + std::to_string(domain) + ".lock";
+      const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;
+      ::close(fd);
+    }
+    return kFirst + start;  // all taken (or /tmp unusable): the old choice
+  }();
+  return id;
 }
 
 std::string bin(const std::string& name) { return std::string(CURVETRACK_BIN_DIR) + "/" + name; }
