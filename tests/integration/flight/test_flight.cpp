@@ -294,8 +294,10 @@ TEST(Flight, LearnerRestartResumesFromItsCheckpoint)
     for (std::size_t i = before; i < obs.commands_.size(); ++i) EXPECT_EQ(obs.commands_[i].policy_version, flown);
     EXPECT_FALSE(obs.commands_.back().safe);
   }
+  // The killed learner's participant lingers in its peers' discovery until its lease ends (5 s),
+  // and a new one on its ports is typically discovered only after ~3 s: allow for a slow machine.
   auto again = start("curvetrack-learner", learner_args);
-  ASSERT_TRUE(again->wait_for_output("at iteration " + std::to_string(iteration) + ", policy version " + std::to_string(version), 20s))
+  ASSERT_TRUE(again->wait_for_output("at iteration " + std::to_string(iteration) + ", policy version " + std::to_string(version), 45s))
       << again->describe();
   EXPECT_NE(again->output().find("resumed from"), std::string::npos) << again->output();
   ASSERT_TRUE(again->wait_for_output("iteration " + std::to_string(iteration + 1) + " version", 40s)) << again->describe();
