@@ -373,6 +373,12 @@ void SimNode::update_diagnostics()
     diagnostics_->set_status(service::Level::kWarn, "lockstep timeouts");
 }
 
+bool SimNode::run_complete() const
+{
+  if (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) return true;
+  return params_.duration > 0 && sim_.time_ns() >= std::llround(params_.duration * 1e9);
+}
+
 std::vector<std::optional<std::pair<double, double>>> SimNode::claim_step()
 {
   std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
@@ -396,14 +402,12 @@ void SimNode::finish_step(const std::vector<std::optional<std::pair<double, doub
 
 void SimNode::open_step()
 {
-  const std::int64_t end_ns = params_.duration > 0 ? std::llround(params_.duration * 1e9) : -1;
   std::vector<VehicleOutputs> out;
   std::int64_t t_ns = 0;
   bool over;
   {
     std::lock_guard<std::mutex> lock(sim_mutex_);
-    over = dds::Shutdown::requested() || (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) ||
-           (end_ns >= 0 && sim_.time_ns() >= end_ns);
+    over = dds::Shutdown::requested() || run_complete();
     if (!over) {
       out = sim_.begin_step();
       t_ns = sim_.time_ns();
@@ -480,14 +484,15 @@ int SimNode::run_lockstep()
 
 void SimNode::run_realtime()
 {
-  const std::int64_t end_ns = params_.duration > 0 ? std::llround(params_.duration * 1e9) : -1;
   const auto wall_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(params_.dt / params_.realtime_factor));
   const auto start = Clock::now();
   auto last_diag = start;
   while (!dds::Shutdown::requested()) {
-    if (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) break;
-    if (end_ns >= 0 && sim_.time_ns() >= end_ns) break;
+    {
+      std::lock_guard<std::mutex> lock(sim_mutex_);
+      if (run_complete()) break;
+    }
     std::vector<VehicleOutputs> out;
     std::int64_t t_ns;
     {

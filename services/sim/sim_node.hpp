@@ -68,6 +68,7 @@ class SimNode {
   void finish_step(const std::vector<std::optional<std::pair<double, double>>>& commands);
   void open_step();
   std::vector<std::optional<std::pair<double, double>>> claim_step();  // command_mutex_ held
+  bool run_complete() const;  // max_steps or duration reached (sim_mutex_ held)
   void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
   void update_diagnostics();
   void log_once(const std::string& kind, const std::string& what);
