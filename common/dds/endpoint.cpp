@@ -62,9 +62,11 @@ int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t)
 
 bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
 {
+  fdds::DataReader* reader = reader_.load();
+  if (!reader) return false;
   fdds::SampleInfo sample_info;
   // Skip invalid samples (disposals, unregistrations): they carry no data.
-  while (reader_->take_next_sample(data, &sample_info) == ReturnCode_t::RETCODE_OK) {
+  while (reader->take_next_sample(data, &sample_info) == ReturnCode_t::RETCODE_OK) {
     if (!sample_info.valid_data) continue;
     count_received();
     if (info) {
@@ -85,7 +87,8 @@ bool ReaderEndpoint::wait_for_data(std::chrono::milliseconds timeout)
 {
   eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),
                      static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
-  return reader_->wait_for_unread_message(t);
+  fdds::DataReader* reader = reader_.load();
+  return reader && reader->wait_for_unread_message(t);
 }
 
 }  // namespace curvetrack::dds
@@ -146,8 +149,9 @@ WriterEndpoint::~WriterEndpoint()
 
 class ReaderEndpoint::Listener : public fdds::DataReaderListener {
  public:
-  Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data)
-      : status_(std::move(status)), topic_(std::move(topic)), on_data_(std::move(on_data)) {}
+  Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data,
+           std::atomic<fdds::DataReader*>& reader)
+      : status_(std::move(status)), topic_(std::move(topic)), on_data_(std::move(on_data)), reader_(reader) {}
 
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override
   {
@@ -162,10 +166,12 @@ class ReaderEndpoint::Listener : public fdds::DataReaderListener {
     status_->on_incompatible(policy);
   }
 
-  void on_data_available(fdds::DataReader*) override
+  void on_data_available(fdds::DataReader* reader) override
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (alive_ && on_data_) on_data_();
+    if (!alive_ || !on_data_) return;
+    reader_.store(reader);  // may come before create_datareader() has returned it
+    on_data_();
   }
 
   // After this returns, on_data_ is never called again.
@@ -179,6 +185,7 @@ class ReaderEndpoint::Listener : public fdds::DataReaderListener {
   std::shared_ptr<EndpointStatus> status_;
   std::string topic_;
   std::function<void()> on_data_;
+  std::atomic<fdds::DataReader*>& reader_;
   std::mutex mutex_;
   bool alive_ = true;
 };
@@ -191,18 +198,18 @@ ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic
       qos_(qos)
 {
   const bool has_callback = static_cast<bool>(on_data);
-  listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data));
+  listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data), reader_);
   fdds::Topic* topic = node_->topic(topic_name_, type);
   fdds::StatusMask mask = fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos();
   if (has_callback) mask << fdds::StatusMask::data_available();
-  reader_ = node_->subscriber()->create_datareader(topic, qos_.reader_qos(), listener_.get(), mask);
-  if (!reader_) throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")");
+  reader_.store(node_->subscriber()->create_datareader(topic, qos_.reader_qos(), listener_.get(), mask));
+  if (!reader_.load()) throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")");
 }
 
 ReaderEndpoint::~ReaderEndpoint()
 {
   listener_->stop();
-  if (reader_) node_->subscriber()->delete_datareader(reader_);
+  if (fdds::DataReader* reader = reader_.load()) node_->subscriber()->delete_datareader(reader);
 }
 
 }  // namespace curvetrack::dds

@@ -122,7 +122,9 @@ class ReaderEndpoint {
   std::shared_ptr<NodeCore> node_;
   std::shared_ptr<EndpointStatus> status_;
   std::unique_ptr<Listener> listener_;
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  // Atomic, and also set by the listener: Fast DDS can call it (from another thread) before
+  // create_datareader() has returned the reader, and the callback takes from that reader.
+  std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
   std::string topic_name_;
   QosPreset qos_;
   std::atomic<uint64_t> received_{0};

@@ -2,12 +2,15 @@
 // tests/integration/).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <thread>
 
 #include "core/input_error.hpp"
 #include "dds/node.hpp"
+#include "support/process.hpp"
 
 using curvetrack::InputError;
 using curvetrack::dds::Node;
@@ -21,7 +24,7 @@ NodeOptions options(const std::string& name, const std::string& ns)
   NodeOptions o;
   o.name = name;
   o.ns = ns;
-  o.domain_id = 150 + static_cast<int>(getpid() % 50);
+  o.domain_id = curvetrack::test::test_domain_id();  // this process's own domain (flock), as the integration tests
   return o;
 }
 }  // namespace
@@ -89,4 +92,37 @@ TEST(Node, PublishesToItsOwnSubscriptionInBothStyles)
   EXPECT_GT(info.reception_timestamp_ns, 0);
   EXPECT_FALSE(take_sub->take(out));
   EXPECT_EQ(pub->published_count(), 1u);
+}
+
+TEST(Node, ASampleArrivingWhileItsSubscriptionIsBeingCreatedIsDelivered)
+{
+  // Fast DDS may call the listener before create_datareader() has returned (a matched writer's
+  // samples arrive on another thread during the reader's enable()). The subscription must take
+  // them then, not crash on a reader it does not know yet. A writer publishing without pause
+  // while subscriptions come and go makes that window likely; each one must see samples.
+  Node writer_node(options("writer", "/race"));
+  Node reader_node(options("reader", "/race"));
+  auto pub = writer_node.create_publisher<curvetrack_msgs::msg::Clock>("ticks", QosPreset::reliable_durable(10));
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    curvetrack_msgs::msg::Clock c;
+    for (int i = 0; !stop; ++i) {
+      c.clock().sec(i);
+      pub->publish(c);
+      std::this_thread::sleep_for(20us);
+    }
+  });
+  int subscriptions_that_got_samples = 0;
+  constexpr int kSubscriptions = 60;
+  for (int k = 0; k < kSubscriptions; ++k) {
+    std::atomic<int> got{0};
+    auto sub = reader_node.create_subscription<curvetrack_msgs::msg::Clock>(
+        "ticks", QosPreset::reliable_durable(10),
+        [&](const curvetrack_msgs::msg::Clock&, const curvetrack::dds::MessageInfo&) { ++got; });
+    for (int i = 0; i < 200 && got.load() == 0; ++i) std::this_thread::sleep_for(10ms);
+    if (got.load() > 0) ++subscriptions_that_got_samples;
+  }
+  stop = true;
+  writer.join();
+  EXPECT_EQ(subscriptions_that_got_samples, kSubscriptions);
 }
