@@ -38,6 +38,9 @@ class Node {
   // "state" -> "/uav1/state"; "/clock" stays. Throws InputError for an invalid name.
   std::string resolve_topic_name(const std::string& name) const;
 
+  // Fast DDS runs a subscription callback holding its reader's lock, and creating an endpoint takes
+  // the local readers' locks to pair them: never create (or destroy) an endpoint while holding a
+  // lock that a callback of this node takes, or the two threads deadlock.
   template <class Msg>
   std::unique_ptr<Publisher<Msg>> create_publisher(const std::string& topic, const QosPreset& qos)
   {

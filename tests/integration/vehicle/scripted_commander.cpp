@@ -112,9 +112,12 @@ class Commander {
     for (int i = 0; i < 300 && !dds::Shutdown::requested() && !state_sub_->wait_for_publishers(1, 100ms);) ++i;
     for (int i = 0; truth_sub_ && i < 300 && !dds::Shutdown::requested() && !truth_sub_->wait_for_publishers(1, 100ms);) ++i;
     std::this_thread::sleep_for(200ms);  // let the writers' side of discovery catch up
+    // Created outside mutex_: Fast DDS runs on_state() holding the state reader's lock, and creating a
+    // writer takes every local reader's lock to pair them. Holding mutex_ here deadlocked (CI, gdb).
+    auto command_pub = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable_durable(10));
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable_durable(10));
+      command_pub_ = std::move(command_pub);
     }
     std::cout << "commander: ready" << std::endl;
   }
