@@ -6,6 +6,11 @@
 #include <fastdds/rtps/common/Guid.h>
 
 #include <functional>
+#include <iostream>
+#include <stdexcept>
+
+#include "dds/endpoint_listeners.hpp"
+#include "dds/node_core.hpp"
 
 namespace curvetrack::dds {
 
@@ -53,13 +58,6 @@ bool WriterEndpoint::write_untyped(void* data)
 
 
 
-namespace {
-int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t)
-{
-  return static_cast<int64_t>(t.seconds()) * 1000000000 + static_cast<int64_t>(t.nanosec());
-}
-}  // namespace
-
 bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
 {
   fdds::DataReader* reader = reader_.load();
@@ -69,15 +67,7 @@ bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
   while (reader->take_next_sample(data, &sample_info) == ReturnCode_t::RETCODE_OK) {
     if (!sample_info.valid_data) continue;
     count_received();
-    if (info) {
-      info->source_timestamp_ns = to_ns(sample_info.source_timestamp);
-      info->reception_timestamp_ns = to_ns(sample_info.reception_timestamp);
-      const auto& guid = sample_info.sample_identity.writer_guid();
-      uint64_t h = 1469598103934665603ull;  // FNV-1a over the GUID bytes
-      for (auto b : guid.guidPrefix.value) h = (h ^ b) * 1099511628211ull;
-      for (auto b : guid.entityId.value) h = (h ^ b) * 1099511628211ull;
-      info->publisher_id = h;
-    }
+    if (info) *info = detail::message_info(sample_info);
     return true;
   }
   return false;
@@ -91,51 +81,70 @@ bool ReaderEndpoint::wait_for_data(std::chrono::milliseconds timeout)
   return reader && reader->wait_for_unread_message(t);
 }
 
-}  // namespace curvetrack::dds
-
 // ---- entity creation and listeners ----
 
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+namespace detail {
 
-#include <iostream>
-#include <stdexcept>
+MessageInfo message_info(const fdds::SampleInfo& sample)
+{
+  auto ns = [](const eprosima::fastrtps::rtps::Time_t& t) {
+    return static_cast<int64_t>(t.seconds()) * 1000000000 + static_cast<int64_t>(t.nanosec());
+  };
+  MessageInfo info;
+  info.source_timestamp_ns = ns(sample.source_timestamp);
+  info.reception_timestamp_ns = ns(sample.reception_timestamp);
+  const auto& guid = sample.sample_identity.writer_guid();
+  uint64_t h = 1469598103934665603ull;  // FNV-1a over the GUID bytes
+  for (auto b : guid.guidPrefix.value) h = (h ^ b) * 1099511628211ull;
+  for (auto b : guid.entityId.value) h = (h ^ b) * 1099511628211ull;
+  info.publisher_id = h;
+  return info;
+}
 
-#include "dds/node_core.hpp"
+StatusWriterListener::StatusWriterListener(std::shared_ptr<EndpointStatus> status, std::string topic)
+    : status_(std::move(status)), topic_(std::move(topic))
+{
+}
 
-namespace curvetrack::dds {
+void StatusWriterListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info)
+{
+  status_->on_matched_changed(info.current_count);
+}
 
-class WriterEndpoint::Listener : public fdds::DataWriterListener {
- public:
-  Listener(std::shared_ptr<EndpointStatus> status, std::string topic)
-      : status_(std::move(status)), topic_(std::move(topic)) {}
+void StatusWriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s)
+{
+  const std::string policy = qos_policy_name(s.last_policy_id);
+  std::cerr << "[dds] incompatible QoS on " << topic_ << " (writer): a reader requests more than offered: " << policy
+            << "\n";
+  status_->on_incompatible(policy);
+}
 
-  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override
-  {
-    status_->on_matched_changed(info.current_count);
-  }
+StatusReaderListener::StatusReaderListener(std::shared_ptr<EndpointStatus> status, std::string topic)
+    : status_(std::move(status)), topic_(std::move(topic))
+{
+}
 
-  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override
-  {
-    const std::string policy = qos_policy_name(s.last_policy_id);
-    std::cerr << "[dds] incompatible QoS on " << topic_ << " (writer): a reader requests more than offered: "
-              << policy << "\n";
-    status_->on_incompatible(policy);
-  }
+void StatusReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info)
+{
+  status_->on_matched_changed(info.current_count);
+}
 
- private:
-  std::shared_ptr<EndpointStatus> status_;
-  std::string topic_;
-};
+void StatusReaderListener::on_requested_incompatible_qos(fdds::DataReader*,
+                                                         const fdds::RequestedIncompatibleQosStatus& s)
+{
+  const std::string policy = qos_policy_name(s.last_policy_id);
+  std::cerr << "[dds] incompatible QoS on " << topic_ << " (reader): a writer offers less than requested: " << policy
+            << "\n";
+  status_->on_incompatible(policy);
+}
+
+}  // namespace detail
 
 WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type,
                                QosPreset qos)
-    : node_(std::move(node)),
-      status_(std::make_shared<EndpointStatus>()),
-      topic_name_(std::move(topic_name)),
-      qos_(qos)
+    : EndpointBase(std::move(topic_name), qos), node_(std::move(node))
 {
-  listener_ = std::make_unique<Listener>(status_, topic_name_);
+  listener_ = std::make_unique<detail::StatusWriterListener>(status_, topic_name_);
   fdds::Topic* topic = node_->topic(topic_name_, type);
   const fdds::StatusMask mask = fdds::StatusMask::publication_matched() << fdds::StatusMask::offered_incompatible_qos();
   writer_ = node_->publisher()->create_datawriter(topic, qos_.writer_qos(), listener_.get(), mask);
@@ -147,23 +156,12 @@ WriterEndpoint::~WriterEndpoint()
   if (writer_) node_->publisher()->delete_datawriter(writer_);
 }
 
-class ReaderEndpoint::Listener : public fdds::DataReaderListener {
+class ReaderEndpoint::Listener : public detail::StatusReaderListener {
  public:
   Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data,
            std::atomic<fdds::DataReader*>& reader)
-      : status_(std::move(status)), topic_(std::move(topic)), on_data_(std::move(on_data)), reader_(reader) {}
-
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override
+      : StatusReaderListener(std::move(status), std::move(topic)), on_data_(std::move(on_data)), reader_(reader)
   {
-    status_->on_matched_changed(info.current_count);
-  }
-
-  void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) override
-  {
-    const std::string policy = qos_policy_name(s.last_policy_id);
-    std::cerr << "[dds] incompatible QoS on " << topic_ << " (reader): a writer offers less than requested: "
-              << policy << "\n";
-    status_->on_incompatible(policy);
   }
 
   void on_data_available(fdds::DataReader* reader) override
@@ -182,8 +180,6 @@ class ReaderEndpoint::Listener : public fdds::DataReaderListener {
   }
 
  private:
-  std::shared_ptr<EndpointStatus> status_;
-  std::string topic_;
   std::function<void()> on_data_;
   std::atomic<fdds::DataReader*>& reader_;
   std::mutex mutex_;
@@ -192,10 +188,7 @@ class ReaderEndpoint::Listener : public fdds::DataReaderListener {
 
 ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type,
                                QosPreset qos, std::function<void()> on_data)
-    : node_(std::move(node)),
-      status_(std::make_shared<EndpointStatus>()),
-      topic_name_(std::move(topic_name)),
-      qos_(qos)
+    : EndpointBase(std::move(topic_name), qos), node_(std::move(node))
 {
   const bool has_callback = static_cast<bool>(on_data);
   listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data), reader_);

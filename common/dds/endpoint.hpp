@@ -1,5 +1,6 @@
 // Type-erased DDS endpoints: the matching, incompatible-QoS and data-available bookkeeping that
-// Publisher<Msg> and Subscription<Msg> share. Only this layer touches Fast DDS entities.
+// Publisher<Msg> and Subscription<Msg> share (EndpointBase also serves the raw endpoints of
+// raw_endpoint.hpp). Only this layer touches Fast DDS entities.
 #pragma once
 
 #include <atomic>
@@ -7,17 +8,17 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 
 #include "dds/qos.hpp"
 
-#include <memory>
-
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 namespace eprosima::fastdds::dds {
 class DataWriter;
+class DataWriterListener;
 class DataReader;
 }  // namespace eprosima::fastdds::dds
 
@@ -60,15 +61,31 @@ class EndpointStatus {
   std::string last_policy_;
 };
 
-class WriterEndpoint {
+// What every endpoint, typed or raw, writer or reader, tells about itself.
+class EndpointBase {
  public:
-  virtual ~WriterEndpoint();
-  WriterEndpoint(const WriterEndpoint&) = delete;
-  WriterEndpoint& operator=(const WriterEndpoint&) = delete;
+  EndpointBase(const EndpointBase&) = delete;
+  EndpointBase& operator=(const EndpointBase&) = delete;
   const std::string& topic_name() const { return topic_name_; }  // ROS 2 name, e.g. "/uav1/state"
   const QosPreset& qos() const { return qos_; }
   const EndpointStatus& status() const { return *status_; }
   size_t matched_count() const { return status_->matched(); }
+
+ protected:
+  EndpointBase(std::string topic_name, QosPreset qos)
+      : status_(std::make_shared<EndpointStatus>()), topic_name_(std::move(topic_name)), qos_(std::move(qos))
+  {
+  }
+  ~EndpointBase() = default;
+
+  std::shared_ptr<EndpointStatus> status_;  // shared with the endpoint's listener
+  std::string topic_name_;
+  QosPreset qos_;
+};
+
+class WriterEndpoint : public EndpointBase {
+ public:
+  virtual ~WriterEndpoint();
   bool wait_for_subscribers(size_t n, std::chrono::milliseconds timeout) const
   {
     return status_->wait_for_matched(n, timeout);
@@ -81,25 +98,15 @@ class WriterEndpoint {
   bool write_untyped(void* data);
 
  private:
-  class Listener;
   std::shared_ptr<NodeCore> node_;  // keeps the participant alive while this endpoint exists
-  std::shared_ptr<EndpointStatus> status_;
-  std::unique_ptr<Listener> listener_;
+  std::unique_ptr<eprosima::fastdds::dds::DataWriterListener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  std::string topic_name_;
-  QosPreset qos_;
   std::atomic<uint64_t> published_{0};
 };
 
-class ReaderEndpoint {
+class ReaderEndpoint : public EndpointBase {
  public:
   virtual ~ReaderEndpoint();
-  ReaderEndpoint(const ReaderEndpoint&) = delete;
-  ReaderEndpoint& operator=(const ReaderEndpoint&) = delete;
-  const std::string& topic_name() const { return topic_name_; }
-  const QosPreset& qos() const { return qos_; }
-  const EndpointStatus& status() const { return *status_; }
-  size_t matched_count() const { return status_->matched(); }
   bool wait_for_publishers(size_t n, std::chrono::milliseconds timeout) const
   {
     return status_->wait_for_matched(n, timeout);
@@ -120,13 +127,10 @@ class ReaderEndpoint {
  private:
   class Listener;
   std::shared_ptr<NodeCore> node_;
-  std::shared_ptr<EndpointStatus> status_;
   std::unique_ptr<Listener> listener_;
   // Atomic, and also set by the listener: Fast DDS can call it (from another thread) before
   // create_datareader() has returned the reader, and the callback takes from that reader.
   std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
-  std::string topic_name_;
-  QosPreset qos_;
   std::atomic<uint64_t> received_{0};
 };
 

@@ -13,10 +13,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <iostream>
 #include <mutex>
 #include <stdexcept>
 
+#include "dds/endpoint_listeners.hpp"
 #include "dds/message_types.hpp"
 #include "dds/node_core.hpp"
 
@@ -99,11 +99,6 @@ fdds::Topic* raw_topic(NodeCore& core, const std::string& topic, const std::stri
   return t;
 }
 
-int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t)
-{
-  return static_cast<int64_t>(t.seconds()) * 1000000000 + static_cast<int64_t>(t.nanosec());
-}
-
 template <class Qos>
 void raise_limits(const QosPreset& preset, Qos& qos)
 {
@@ -141,24 +136,11 @@ fdds::DataWriterQos raw_writer_qos(const QosPreset& qos)
 
 // ---- RawSubscription ----
 
-class RawSubscription::Listener : public fdds::DataReaderListener {
+class RawSubscription::Listener : public detail::StatusReaderListener {
  public:
   Listener(std::shared_ptr<EndpointStatus> status, std::shared_ptr<Counters> counters, std::string topic, Callback cb)
-      : status_(std::move(status)), counters_(std::move(counters)), topic_(std::move(topic)), callback_(std::move(cb))
+      : StatusReaderListener(std::move(status), std::move(topic)), counters_(std::move(counters)), callback_(std::move(cb))
   {
-  }
-
-  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info) override
-  {
-    status_->on_matched_changed(info.current_count);
-  }
-
-  void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) override
-  {
-    const std::string policy = qos_policy_name(s.last_policy_id);
-    std::cerr << "[dds] incompatible QoS on " << topic_ << " (reader): a writer offers less than requested: " << policy
-              << "\n";
-    status_->on_incompatible(policy);
   }
 
   void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) override
@@ -178,16 +160,8 @@ class RawSubscription::Listener : public fdds::DataReaderListener {
     fdds::SampleInfo info;
     while (reader->take_next_sample(&message_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;  // disposals, unregistrations: no data
-      MessageInfo mi;
-      mi.source_timestamp_ns = to_ns(info.source_timestamp);
-      mi.reception_timestamp_ns = to_ns(info.reception_timestamp);
-      const auto& guid = info.sample_identity.writer_guid();
-      uint64_t h = 1469598103934665603ull;  // FNV-1a over the GUID bytes, as the typed endpoints do
-      for (auto b : guid.guidPrefix.value) h = (h ^ b) * 1099511628211ull;
-      for (auto b : guid.entityId.value) h = (h ^ b) * 1099511628211ull;
-      mi.publisher_id = h;
       counters_->received.fetch_add(1);
-      if (callback_) callback_(message_, mi);
+      if (callback_) callback_(message_, detail::message_info(info));
     }
   }
 
@@ -198,9 +172,7 @@ class RawSubscription::Listener : public fdds::DataReaderListener {
   }
 
  private:
-  std::shared_ptr<EndpointStatus> status_;
   std::shared_ptr<Counters> counters_;
-  std::string topic_;
   Callback callback_;
   std::mutex mutex_;
   bool alive_ = true;
@@ -209,12 +181,10 @@ class RawSubscription::Listener : public fdds::DataReaderListener {
 
 RawSubscription::RawSubscription(Node& node, const std::string& topic, const std::string& type_name,
                                  const QosPreset& qos, Callback callback)
-    : node_(node.core()),
-      status_(std::make_shared<EndpointStatus>()),
+    : EndpointBase(node.resolve_topic_name(topic), qos),
+      node_(node.core()),
       counters_(std::make_shared<Counters>()),
-      topic_name_(node.resolve_topic_name(topic)),
-      type_name_(type_name),
-      qos_(qos)
+      type_name_(type_name)
 {
   listener_ = std::make_unique<Listener>(status_, counters_, topic_name_, std::move(callback));
   fdds::Topic* t = raw_topic(*node_, topic_name_, type_name_);
@@ -233,38 +203,10 @@ RawSubscription::~RawSubscription()
 
 // ---- RawPublisher ----
 
-class RawPublisher::Listener : public fdds::DataWriterListener {
- public:
-  Listener(std::shared_ptr<EndpointStatus> status, std::string topic) : status_(std::move(status)), topic_(std::move(topic))
-  {
-  }
-
-  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info) override
-  {
-    status_->on_matched_changed(info.current_count);
-  }
-
-  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override
-  {
-    const std::string policy = qos_policy_name(s.last_policy_id);
-    std::cerr << "[dds] incompatible QoS on " << topic_ << " (writer): a reader requests more than offered: " << policy
-              << "\n";
-    status_->on_incompatible(policy);
-  }
-
- private:
-  std::shared_ptr<EndpointStatus> status_;
-  std::string topic_;
-};
-
 RawPublisher::RawPublisher(Node& node, const std::string& topic, const std::string& type_name, const QosPreset& qos)
-    : node_(node.core()),
-      status_(std::make_shared<EndpointStatus>()),
-      topic_name_(node.resolve_topic_name(topic)),
-      type_name_(type_name),
-      qos_(qos)
+    : EndpointBase(node.resolve_topic_name(topic), qos), node_(node.core()), type_name_(type_name)
 {
-  listener_ = std::make_unique<Listener>(status_, topic_name_);
+  listener_ = std::make_unique<detail::StatusWriterListener>(status_, topic_name_);
   fdds::Topic* t = raw_topic(*node_, topic_name_, type_name_);
   const fdds::StatusMask mask = fdds::StatusMask::publication_matched() << fdds::StatusMask::offered_incompatible_qos();
   writer_ = node_->publisher()->create_datawriter(t, raw_writer_qos(qos_), listener_.get(), mask);

@@ -35,7 +35,7 @@ TypeInfo raw_type_info(const std::string& type_name);
 eprosima::fastdds::dds::DataReaderQos raw_reader_qos(const QosPreset& qos);
 eprosima::fastdds::dds::DataWriterQos raw_writer_qos(const QosPreset& qos);
 
-class RawSubscription {
+class RawSubscription : public EndpointBase {
  public:
   using Callback = std::function<void(const RawMessage&, const MessageInfo&)>;
 
@@ -46,14 +46,8 @@ class RawSubscription {
   RawSubscription(Node& node, const std::string& topic, const std::string& type_name, const QosPreset& qos,
                   Callback callback);
   ~RawSubscription();
-  RawSubscription(const RawSubscription&) = delete;
-  RawSubscription& operator=(const RawSubscription&) = delete;
 
-  const std::string& topic_name() const { return topic_name_; }
   const std::string& type_name() const { return type_name_; }
-  const QosPreset& qos() const { return qos_; }
-  const EndpointStatus& status() const { return *status_; }
-  size_t matched_count() const { return status_->matched(); }
   bool wait_for_publishers(size_t n, std::chrono::milliseconds timeout) const
   {
     return status_->wait_for_matched(n, timeout);
@@ -75,32 +69,23 @@ class RawSubscription {
  private:
   class Listener;
   std::shared_ptr<NodeCore> node_;
-  std::shared_ptr<EndpointStatus> status_;
   std::shared_ptr<Counters> counters_;
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::string topic_name_;
   std::string type_name_;
-  QosPreset qos_;
 };
 
-class RawPublisher {
+class RawPublisher : public EndpointBase {
  public:
   // Publishes on the ROS topic as type_name. Throws as RawSubscription does.
   RawPublisher(Node& node, const std::string& topic, const std::string& type_name, const QosPreset& qos);
   ~RawPublisher();
-  RawPublisher(const RawPublisher&) = delete;
-  RawPublisher& operator=(const RawPublisher&) = delete;
 
   // Sends the bytes as they are (they must be a complete CDR payload with its encapsulation
   // header). Thread-safe. False if the middleware refused the sample.
   bool publish(const RawMessage& message);
 
-  const std::string& topic_name() const { return topic_name_; }
   const std::string& type_name() const { return type_name_; }
-  const QosPreset& qos() const { return qos_; }
-  const EndpointStatus& status() const { return *status_; }
-  size_t matched_count() const { return status_->matched(); }
   bool wait_for_subscribers(size_t n, std::chrono::milliseconds timeout) const
   {
     return status_->wait_for_matched(n, timeout);
@@ -111,14 +96,10 @@ class RawPublisher {
   std::uint64_t published_count() const { return published_.load(); }
 
  private:
-  class Listener;
   std::shared_ptr<NodeCore> node_;
-  std::shared_ptr<EndpointStatus> status_;
-  std::unique_ptr<Listener> listener_;
+  std::unique_ptr<eprosima::fastdds::dds::DataWriterListener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
-  std::string topic_name_;
   std::string type_name_;
-  QosPreset qos_;
   std::atomic<std::uint64_t> published_{0};
 };
 
