@@ -33,10 +33,8 @@ RecorderParams RecorderParams::from(const config::ParameterSet& p)
   r.reader_depth = p.get_int("reader_depth");
   try {
     TopicFilter(r.namespaces, r.allow, r.deny);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const std::string key = what.substr(0, what.find(':'));
-    throw p.error(p.schema().find(key) ? key : "allow", what);
+  } catch (const TopicFilterError& e) {
+    throw p.error(e.list(), e.what());
   }
   return r;
 }
@@ -62,8 +60,8 @@ void RecorderFlags::apply(RecorderParams& params) const
   if (!deny.empty()) params.deny = split_list(deny);
   try {
     TopicFilter(params.namespaces, params.allow, params.deny);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("<command line>", "", 0, e.what());
+  } catch (const TopicFilterError& e) {
+    throw InputError("<command line>", "--" + e.list(), 0, e.what());
   }
 }
 

@@ -33,11 +33,11 @@ namespace {
 
 void check_pattern(const std::string& pattern, const char* list)
 {
-  if (pattern.empty()) throw std::invalid_argument(std::string(list) + ": empty pattern");
+  if (pattern.empty()) throw TopicFilterError(list, "empty pattern");
   for (const char c : pattern) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '*' || c == '?'))
-      throw std::invalid_argument(std::string(list) + ": pattern '" + pattern + "' has the character '" +
-                                  std::string(1, c) + "' (allowed: A-Z a-z 0-9 _ / * ?)");
+      throw TopicFilterError(list, "pattern '" + pattern + "' has the character '" + std::string(1, c) +
+                                       "' (allowed: A-Z a-z 0-9 _ / * ?)");
   }
 }
 
@@ -50,7 +50,7 @@ TopicFilter::TopicFilter(std::vector<std::string> namespaces, std::vector<std::s
     try {
       namespaces_.push_back(names::normalize_namespace(ns));
     } catch (const names::NameError& e) {
-      throw std::invalid_argument("namespaces: '" + ns + "': " + e.what());
+      throw TopicFilterError("namespaces", "'" + ns + "': " + e.what());
     }
   }
   for (const auto& p : allow_) check_pattern(p, "allow");

@@ -6,10 +6,22 @@
 //   deny                     topics matching any pattern are left out (deny wins over allow)
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace curvetrack::recorder {
+
+// A bad namespace or pattern. list() says which list holds it ("namespaces", "allow" or "deny"),
+// so a caller can name the parameter key or command-line flag it came from.
+class TopicFilterError : public std::invalid_argument {
+ public:
+  TopicFilterError(std::string list, const std::string& what) : std::invalid_argument(what), list_(std::move(list)) {}
+  const std::string& list() const { return list_; }
+
+ private:
+  std::string list_;
+};
 
 // Glob match of a whole name: '*' any run (possibly empty), '?' one character.
 bool wildcard_match(const std::string& pattern, const std::string& name);
@@ -17,8 +29,8 @@ bool wildcard_match(const std::string& pattern, const std::string& name);
 class TopicFilter {
  public:
   TopicFilter() = default;
-  // Throws std::invalid_argument naming the bad entry: a namespace must be a valid ROS 2
-  // namespace; a pattern may hold only topic-name characters, '/', '*' and '?'.
+  // Throws TopicFilterError naming the bad entry: a namespace must be a valid ROS 2 namespace; a
+  // pattern may hold only topic-name characters, '/', '*' and '?'.
   TopicFilter(std::vector<std::string> namespaces, std::vector<std::string> allow, std::vector<std::string> deny);
 
   // name: a fully qualified ROS 2 topic name, e.g. "/uav1/state".

@@ -35,8 +35,8 @@ ReplayParams ReplayParams::from(const config::ParameterSet& p)
   r.stay = p.get_bool("stay");
   try {
     recorder::TopicFilter(r.namespaces, r.allow, r.deny);
-  } catch (const std::invalid_argument& e) {
-    throw p.error("allow", e.what());
+  } catch (const recorder::TopicFilterError& e) {
+    throw p.error(e.list(), e.what());
   }
   return r;
 }
@@ -89,8 +89,8 @@ void ReplayFlags::apply(ReplayParams& params) const
   if (!deny.empty()) params.deny = recorder::split_list(deny);
   try {
     recorder::TopicFilter(params.namespaces, params.allow, params.deny);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(where, "", 0, e.what());
+  } catch (const recorder::TopicFilterError& e) {
+    throw InputError(where, "--" + e.list(), 0, e.what());
   }
 }
 

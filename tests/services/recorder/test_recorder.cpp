@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "config/command_line.hpp"
 #include "mcap/indexed_reader.hpp"
@@ -42,9 +43,17 @@ TEST(TopicFilter, NamespacesAllowDeny)
   EXPECT_TRUE(allow.accepts("/uav1/state"));
   EXPECT_FALSE(allow.accepts("/uav2/state"));
   EXPECT_FALSE(allow.accepts("/uav1/control/command"));
-  EXPECT_THROW(TopicFilter({"/9x"}, {}, {}), std::invalid_argument);
-  EXPECT_THROW(TopicFilter({}, {"/a b"}, {}), std::invalid_argument);
-  EXPECT_THROW(TopicFilter({}, {}, {""}), std::invalid_argument);
+  const auto bad_list = [](std::vector<std::string> ns, std::vector<std::string> allow, std::vector<std::string> deny) {
+    try {
+      TopicFilter(std::move(ns), std::move(allow), std::move(deny));
+    } catch (const TopicFilterError& e) {
+      return e.list();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(bad_list({"/9x"}, {}, {}), "namespaces");
+  EXPECT_EQ(bad_list({}, {"/a b"}, {}), "allow");
+  EXPECT_EQ(bad_list({}, {"/ok"}, {""}), "deny");
   EXPECT_EQ(split_list(" /a, /b ,,/c"), (std::vector<std::string>{"/a", "/b", "/c"}));
 }
 
@@ -132,10 +141,20 @@ TEST(RecorderParams, FlagsOverrideAndBadListsAreInputErrors)
   EXPECT_EQ(p.chunk_size, 8192);
   RecorderFlags bad;
   config::parse({"--namespaces", "/ok,/9bad"}, RecorderParams::schema(), bad.command_line());
-  EXPECT_THROW(bad.apply(p), InputError);
+  const auto key_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(key_of([&] { bad.apply(p); }), "--namespaces");
   EXPECT_THROW(config::parse({"-p", "chunk_size:=10"}, RecorderParams::schema(), cl), InputError);
-  EXPECT_THROW(RecorderParams::from(config::parse({"-p", "allow:=[\"/a b\"]"}, RecorderParams::schema(), cl).values),
-               InputError);
+  EXPECT_EQ(key_of([&] { RecorderParams::from(config::parse({"-p", "allow:=[\"/a b\"]"}, RecorderParams::schema(), cl).values); }),
+            "allow");
+  EXPECT_EQ(key_of([&] { RecorderParams::from(config::parse({"-p", "deny:=[\"\"]"}, RecorderParams::schema(), cl).values); }),
+            "deny");
 }
 
 }  // namespace

@@ -86,6 +86,19 @@ TEST(ReplayParams, FlagsAndTheirErrors)
   EXPECT_THROW(parsed({"f.mcap", "--rate", "2", "--fast"}), InputError);
   EXPECT_THROW(parsed({"f.mcap", "--wait-subscribers", "-3"}), InputError);
   EXPECT_THROW(parsed({"f.mcap", "--deny", "/a b"}), InputError);
+  // A bad filter entry names its own key or flag, not always `allow`.
+  const auto key_of = [&](std::vector<std::string> argv) {
+    try {
+      parsed(std::move(argv));
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(key_of({"f.mcap", "--deny", "/a b"}), "--deny");
+  EXPECT_EQ(key_of({"f.mcap", "--namespaces", "/9x"}), "--namespaces");
+  EXPECT_EQ(key_of({"f.mcap", "-p", "deny:=[\"/a b\"]"}), "deny");
+  EXPECT_EQ(key_of({"f.mcap", "-p", "namespaces:=[/9x]"}), "namespaces");
 }
 
 }  // namespace
