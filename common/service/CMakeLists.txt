@@ -1,5 +1,5 @@
 # What every service shares on top of the DDS layer: its clock (wall or /clock), its diagnostics
-# publisher with named counters, and the node options from the command line.
+# publisher with named counters, the node options from the command line, and how main() ends.
 curvetrack_add_library(curvetrack_service
-  SOURCES service_clock.cpp diagnostics.cpp node_options.cpp
+  SOURCES service_clock.cpp diagnostics.cpp node_options.cpp run_service.cpp
   DEPS curvetrack_dds curvetrack_config curvetrack_time)

@@ -7,6 +7,7 @@
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 
 using namespace curvetrack;
 
@@ -22,19 +23,13 @@ int main(int argc, char** argv)
     return InputError::kExitCode;
   }
   const bool use_sim_time = args.values.get_bool("use_sim_time");
-  try {
+  return service::run_service(argv[0], [&] {
     controller::OnboardController logic(params, policy);
     dds::Node node(service::node_options(args));
     controller::ControllerNode service(node, use_sim_time, std::move(logic));
     std::cout << "controller: " << node.fully_qualified_name() << " kind " << params.kind
               << (policy ? " policy " + params.policy_file : std::string()) << (use_sim_time ? " (sim time)" : "") << std::endl;
     service.run();
-  } catch (const InputError& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return InputError::kExitCode;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

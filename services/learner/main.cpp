@@ -7,6 +7,7 @@
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 
 using namespace curvetrack;
 
@@ -23,15 +24,9 @@ int main(int argc, char** argv)
     std::cerr << argv[0] << ": error: " << e.what() << std::endl;
     return InputError::kExitCode;
   }
-  try {
+  return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     learner::LearnerNode service(node, params, resume, initial);
     return service.run();
-  } catch (const InputError& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return InputError::kExitCode;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
-    return 1;
-  }
+  });
 }

@@ -8,6 +8,7 @@
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 
 using namespace curvetrack;
 
@@ -21,7 +22,7 @@ int main(int argc, char** argv)
     std::cerr << argv[0] << ": error: " << first.error << std::endl;
     return InputError::kExitCode;
   }
-  try {
+  return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     mission_planner::MissionPlannerNode service(node, params, std::move(planner));
     // The hangup handler outlives `service`: it reaches it only through this pointer.
@@ -32,12 +33,6 @@ int main(int argc, char** argv)
     });
     service.run();
     live = nullptr;
-  } catch (const InputError& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return InputError::kExitCode;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": fatal: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

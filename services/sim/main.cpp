@@ -1,12 +1,11 @@
 // curvetrack-sim: simulated vehicles (kinematic or 6-DOF fixed wing), wind, sensors and /clock,
 // in realtime or lockstep (docs/design/services.md, docs/sim.md).
-#include <iostream>
-
 #include "sim/sim_node.hpp"  // first: Eigen/path before the Fast DDS headers (see sim_node.hpp)
 
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 #include "sim/sim_params.hpp"
 
 int main(int argc, char** argv)
@@ -14,14 +13,9 @@ int main(int argc, char** argv)
   using namespace curvetrack;
   dds::Shutdown::install();
   auto [args, params] = config::parse_or_exit<sim::SimParams>(argc, argv);  // exit 2 before any DDS entity
-  try {
+  return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     sim::SimNode sim(node, params);
     return sim.run();
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return 1;
-  }
+  });
 }
