@@ -131,6 +131,18 @@ void LearnerNode::end_probe()
   first_training_episode_ = scheduler_.next_episode();
 }
 
+void LearnerNode::note_waiting_for_path() const
+{
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
+  std::ostringstream line;
+  line << "learner: waiting for a mission path";
+  if (waited >= 1.0) line << " (" << static_cast<int>(waited) << " s)";
+  line << " on";
+  for (const auto& [vehicle, io] : io_)
+    line << " " << io.path_sub->topic_name() << " (" << io.path_sub->matched_count() << " writers matched)";
+  std::cout << line.str() << std::endl;
+}
+
 int LearnerNode::run()
 {
   started_at_ = std::chrono::steady_clock::now();
@@ -138,11 +150,18 @@ int LearnerNode::run()
   std::string phase = "waiting";
   int exit_code = 0;
   std::unique_lock<std::mutex> lock(mutex_);
+  auto next_waiting_note = std::chrono::steady_clock::now();
   while (!dds::Shutdown::requested()) {
     wake_.wait_for(lock, std::chrono::milliseconds(20));
     if (dds::Shutdown::requested()) break;
     if (!learner_.started()) {
-      if (!first_path_) continue;
+      if (!first_path_) {
+        if (std::chrono::steady_clock::now() >= next_waiting_note) {
+          note_waiting_for_path();
+          next_waiting_note += std::chrono::seconds(5);
+        }
+        continue;
+      }
       const InputBox box{first_path_->box().v_min(), first_path_->box().v_max(), first_path_->box().w_max()};
       try {
         learner_.start(first_path_->v_d(), box, resume_, initial_);

@@ -45,6 +45,8 @@ class LearnerNode {
     std::unique_ptr<dds::Subscription<curvetrack_msgs::msg::EpisodeStart>> episode_sub;
   };
   void publish_policy();
+  // The log line of a learner that has no mission path yet: which topics, how many writers matched.
+  void note_waiting_for_path() const;
   void publish_status(const std::string& phase);
   void write_checkpoint();
   double eta() const;
