@@ -44,7 +44,6 @@ class EpisodeScheduler {
   // While held, due() starts no new episode (the learner waits for the controller to fly a newly
   // published version before restarting the starts: reproducible batches).
   void hold(bool held) { held_ = held; }
-  bool held() const { return held_; }
 
   std::uint32_t next_episode() const { return next_episode_; }
   std::uint64_t episodes_started() const { return started_; }

@@ -379,9 +379,9 @@ bool SimNode::run_complete() const
   return params_.duration > 0 && sim_.time_ns() >= std::llround(params_.duration * 1e9);
 }
 
-std::vector<std::optional<std::pair<double, double>>> SimNode::claim_step()
+SimNode::StepCommands SimNode::claim_step()
 {
-  std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
+  StepCommands commands(io_.size());
   for (std::size_t i = 0; i < io_.size(); ++i) {
     VehicleIo& io = *io_[i];
     if (io.awaited && io.ready) commands[i] = std::make_pair(io.u_v, io.u_w);
@@ -392,7 +392,7 @@ std::vector<std::optional<std::pair<double, double>>> SimNode::claim_step()
   return commands;
 }
 
-void SimNode::finish_step(const std::vector<std::optional<std::pair<double, double>>>& commands)
+void SimNode::finish_step(const StepCommands& commands)
 {
   std::lock_guard<std::mutex> lock(sim_mutex_);
   for (std::size_t i = 0; i < io_.size(); ++i)
@@ -508,7 +508,7 @@ void SimNode::run_realtime()
       }
     }
     publish(out, t_ns);
-    std::vector<std::optional<std::pair<double, double>>> commands(io_.size());
+    StepCommands commands(io_.size());
     const auto wake = start + wall_period * static_cast<long long>(sim_.step_index() + 1);
     const auto now = Clock::now();
     if (wake > now) dds::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(wake - now));

@@ -60,14 +60,16 @@ class SimNode {
   void on_sim_command(std::size_t vehicle, const curvetrack_msgs::msg::SimCommand& msg);
   void on_path(std::size_t vehicle, const curvetrack_msgs::msg::Path& msg);
   void wait_for_peers();
+  // Per vehicle, the (u_v, u_w) a step flies; none: the vehicle keeps its last command.
+  using StepCommands = std::vector<std::optional<std::pair<double, double>>>;
   int run_lockstep();
   void run_realtime();
   // Lockstep transitions, run by whichever thread completes a step: the command callback that
   // delivers its last awaited command (no hand-over to another thread: one wake-up less per
   // step), or the main thread on a timeout or a step that awaits nobody.
-  void finish_step(const std::vector<std::optional<std::pair<double, double>>>& commands);
+  void finish_step(const StepCommands& commands);
   void open_step();
-  std::vector<std::optional<std::pair<double, double>>> claim_step();  // command_mutex_ held
+  StepCommands claim_step();  // command_mutex_ held
   bool run_complete() const;  // max_steps or duration reached (sim_mutex_ held)
   void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
   void update_diagnostics();
