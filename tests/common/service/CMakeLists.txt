@@ -1,1 +1,1 @@
-curvetrack_add_gtest(test_service SOURCES test_run_service.cpp DEPS curvetrack_service)
+curvetrack_add_gtest(test_service SOURCES test_run_service.cpp test_log.cpp DEPS curvetrack_service curvetrack_log)

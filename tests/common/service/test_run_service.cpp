@@ -1,6 +1,7 @@
 // How a service's main() ends: the body's code, or the exit code and message for what escaped it.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -43,7 +44,23 @@ TEST(RunService, AnyOtherExceptionIsExit1)
 {
   const Ended e = run([]() -> int { throw std::runtime_error("cannot create a DDS writer on /uav1/state"); });
   EXPECT_EQ(e.code, 1);
-  EXPECT_EQ(e.stderr_text, "curvetrack-demo: fatal: cannot create a DDS writer on /uav1/state\n");
+  EXPECT_EQ(e.stderr_text, "curvetrack-demo: error: cannot create a DDS writer on /uav1/state\n");
+}
+
+TEST(RunService, ABadLogLevelIsBadInputAndTheBodyDoesNotRun)
+{
+  ::setenv("CURVETRACK_LOG_LEVEL", "chatty", 1);
+  bool ran = false;
+  const Ended e = run([&] {
+    ran = true;
+    return 0;
+  });
+  ::unsetenv("CURVETRACK_LOG_LEVEL");
+  EXPECT_FALSE(ran);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_EQ(e.stderr_text,
+            "curvetrack-demo: error: <environment>: CURVETRACK_LOG_LEVEL: 'chatty' is not a level "
+            "(debug, info, warn, error)\n");
 }
 
 }  // namespace
