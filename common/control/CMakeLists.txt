@@ -1,4 +1,4 @@
-# The paper's control law (ALGORITHM.md sections 3-6, 8): Frenet error, feed-forward and bounds,
+# The paper's control law (docs/algorithm.md sections 3-6, 8): Frenet error, feed-forward and bounds,
 # cost, the tanh policy, critic bases, and the controllers (learned policy and baselines).
 curvetrack_add_library(curvetrack_control
   SOURCES frenet.cpp feedforward.cpp cost.cpp tanh_policy.cpp critic_basis.cpp

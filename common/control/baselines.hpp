@@ -1,4 +1,4 @@
-// The three baselines of the paper's section 5.3 (ALGORITHM.md section 8), behind the Controller
+// The three baselines of the paper's section 5.3 (docs/algorithm.md section 8), behind the Controller
 // interface, each saturated to the same actuator box. Gains are tuned once on the kinematic model
 // (docs/method.md) and documented with their defaults here.
 #pragma once

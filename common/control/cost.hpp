@@ -1,4 +1,4 @@
-// The cost of ALGORITHM.md section 5: J = int E(x_e) + U(u_tilde) dt with E = x_e' Q x_e and the
+// The cost of docs/algorithm.md section 5: J = int E(x_e) + U(u_tilde) dt with E = x_e' Q x_e and the
 // non-quadratic input cost (10) that makes the optimal policy a bounded tanh.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Critic bases sigma(x_e) for V(x_e) = W' sigma(x_e) (ALGORITHM.md section 7), behind one
+// Critic bases sigma(x_e) for V(x_e) = W' sigma(x_e) (docs/algorithm.md section 7), behind one
 // interface and a registry by name. Adding a basis: derive from CriticBasis in critic_basis.cpp
 // and add one line to the registry table there.
 #pragma once

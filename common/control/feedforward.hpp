@@ -1,4 +1,4 @@
-// Feed-forward (47) and the sign-dependent bounds of the feedback part (11) — ALGORITHM.md section 4.
+// Feed-forward (47) and the sign-dependent bounds of the feedback part (11) — docs/algorithm.md section 4.
 #pragma once
 
 #include <Eigen/Core>

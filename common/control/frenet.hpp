@@ -1,4 +1,4 @@
-// Tracking error in the Frenet frame at the VTP and its dynamics (ALGORITHM.md section 3).
+// Tracking error in the Frenet frame at the VTP and its dynamics (docs/algorithm.md section 3).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // The learned policy as a Controller: V = W' sigma(x_e), u = u_bar - lam tanh(g_e' grad V / (2 lam r))
-// (ALGORITHM.md section 6). Never clips: the tanh keeps every command inside the box.
+// (docs/algorithm.md section 6). Never clips: the tanh keeps every command inside the box.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-// The constrained optimal policy in value-gradient form (ALGORITHM.md section 6, Lemma 1):
+// The constrained optimal policy in value-gradient form (docs/algorithm.md section 6, Lemma 1):
 //   a = g_e' grad V,  lam_j by the sign of u_tilde_j = -sign(a_j),  u_tilde_j = -lam_j tanh(a_j / (2 lam_j r_j)).
 // u = u_bar + u_tilde lies inside [u_min, u_max] by construction — no clipping. (In floating
 // point tanh(D) rounds to exactly 1 for |D| > ~19, so the command then equals the bound to the

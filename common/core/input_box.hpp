@@ -1,4 +1,4 @@
-// The asymmetric input constraints of ALGORITHM.md section 1: v_min <= u_v <= v_max,
+// The asymmetric input constraints of docs/algorithm.md section 1: v_min <= u_v <= v_max,
 // -w_max <= u_w <= w_max.
 #pragma once
 

@@ -1,4 +1,4 @@
-# IRL policy iteration (ALGORITHM.md section 7) and the closed-loop machinery it trains with:
+# IRL policy iteration (docs/algorithm.md section 7) and the closed-loop machinery it trains with:
 # samples and batches, the two evaluation rules, LQR, episodes, evaluation, policy/training files.
 curvetrack_add_library(curvetrack_learning
   SOURCES irl_sample.cpp policy_evaluation.cpp lqr.cpp closed_loop.cpp tracking_evaluation.cpp

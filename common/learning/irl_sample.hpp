@@ -1,4 +1,4 @@
-// One integral-reinforcement sample (ALGORITHM.md section 7; the IrlSample topic) and the on-policy
+// One integral-reinforcement sample (docs/algorithm.md section 7; the IrlSample topic) and the on-policy
 // batch assembly: samples carry the policy version that flew them; others are dropped.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The LQR initial policy (ALGORITHM.md section 7): the continuous algebraic Riccati equation
+// The LQR initial policy (docs/algorithm.md section 7): the continuous algebraic Riccati equation
 // A'P + P A - P B R^-1 B' P + Q = 0 solved from the stable invariant subspace of the Hamiltonian,
 // polished by Newton-Kleinman steps, and the error dynamics linearised at kappa = 0.
 #pragma once

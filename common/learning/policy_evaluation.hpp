@@ -1,4 +1,4 @@
-// Policy evaluation from IRL samples (ALGORITHM.md section 7): the Bellman residual
+// Policy evaluation from IRL samples (docs/algorithm.md section 7): the Bellman residual
 // e_i = rho_i + W' (sigma(x_e(t+T)) - sigma(x_e(t))) driven to zero by either
 //  * `gradient`: the paper's normalised-gradient rule (44), one step per batch, or
 //  * `least_squares`: the batch solve min_W sum e_i^2, refused when the batch is ill-conditioned.

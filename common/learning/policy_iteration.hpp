@@ -1,4 +1,4 @@
-// IRL policy iteration (ALGORITHM.md section 7, Algorithm 1) on the kinematic model: fly the current
+// IRL policy iteration (docs/algorithm.md section 7, Algorithm 1) on the kinematic model: fly the current
 // policy from random starts in the training box (episodes cut beyond cut_radius), collect on-policy
 // samples of interval T, evaluate (gradient or least squares), improve (the new W is the new
 // policy), stop when ||dW|| < tolerance.

@@ -1,4 +1,4 @@
-// Where a path's curvature changes — the "corners" of ALGORITHM.md section 9, where trackers
+// Where a path's curvature changes — the "corners" of docs/algorithm.md section 9, where trackers
 // overshoot because the feed-forward v_d kappa changes under them.
 //
 // A curvature change point is either

@@ -1,4 +1,4 @@
-// The metrics of one run (one controller flying one path), ALGORITHM.md section 9, from plain
+// The metrics of one run (one controller flying one path), docs/algorithm.md section 9, from plain
 // time series — what the controller reported (control/tracking), what it commanded
 // (control/command), the path and its input box, and the sim's clipping counter. No DDS, no files:
 // curvetrack-report fills RunData from a recording; tests and other tools fill it directly.

@@ -1,5 +1,5 @@
 // Metrics of sampled signals e(t): time-weighted RMS, integrals, convergence time. The building
-// blocks of the run metrics of ALGORITHM.md section 9 (run_metrics.hpp).
+// blocks of the run metrics of docs/algorithm.md section 9 (run_metrics.hpp).
 //
 // Samples need not be evenly spaced (DDS "sensor" topics may drop a few): every metric weighs a
 // sample by the time it covers (trapezoid rule), so a gap neither inflates nor hides an error.

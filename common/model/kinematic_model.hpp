@@ -1,4 +1,4 @@
-// The kinematic fixed-wing model (46) of ALGORITHM.md section 1:
+// The kinematic fixed-wing model (46) of docs/algorithm.md section 1:
 //   xdot = u_v cos(psi), ydot = u_v sin(psi), psidot = u_w,
 // integrated by classic RK4 at a fixed step with the inputs held constant over the step
 // (zero-order hold, as a digital controller applies them).

@@ -1,4 +1,4 @@
-// Assumption 1 (ALGORITHM.md section 2): the feed-forward u_bar = (v_d, v_d kappa(s)) lies strictly
+// Assumption 1 (docs/algorithm.md section 2): the feed-forward u_bar = (v_d, v_d kappa(s)) lies strictly
 // inside the input box along the whole path, so both asymmetric bounds lam_j of section 4 are > 0:
 //     v_min < v_d < v_max   and   |v_d kappa(s)| < w_max for every s.
 #pragma once

@@ -43,7 +43,7 @@ double integrate_speed(const CubicBSpline::SpanPolynomial& c, double t0, double 
   return half * sum;
 }
 
-// Geometry from the derivatives at one parameter value (analytic, see ALGORITHM.md section 2):
+// Geometry from the derivatives at one parameter value (analytic, see docs/algorithm.md section 2):
 // kappa = (x'y'' - y'x'') / v^3, dkappa/ds = (N' v^2 - 3 N (C'.C'')) / v^6 with N = x'y'' - y'x''.
 PathPoint point_from(const CubicBSpline::SpanPolynomial& c, double t, double s)
 {

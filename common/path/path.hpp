@@ -1,4 +1,4 @@
-// The reference path of ALGORITHM.md section 2: a cubic B-spline through the waypoints as control
+// The reference path of docs/algorithm.md section 2: a cubic B-spline through the waypoints as control
 // points (clamped for open paths, periodic for closed ones), parametrised by arc length s.
 //
 // INTERFACE CONTRACT (written first so control/ and services can build against it).

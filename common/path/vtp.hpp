@@ -1,4 +1,4 @@
-// The virtual target point of ALGORITHM.md section 2: it moves along the path at constant speed,
+// The virtual target point of docs/algorithm.md section 2: it moves along the path at constant speed,
 //     s(t) = s0 + v_d (t - t0),
 // looping on a closed path and holding at the end of an open one (end_reached then tells the
 // controller the mission is over). It is a pure function of time, so a controller that restarts

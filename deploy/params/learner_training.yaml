@@ -23,7 +23,7 @@ learner:
     cut_radius: 300.0
     starts: {x_e: 50.0, y_e: 50.0, psi_e: 3.141592653589793}
     seed: 1
-    # Admissibility probe of the initial policy first (ALGORITHM.md 7): 20 episodes of 40 s,
+    # Admissibility probe of the initial policy first (docs/algorithm.md section 7): 20 episodes of 40 s,
     # converged = |y_e| < 2 m over the last 10 s; its samples are not learnt from.
     probe: {episodes: 20, duration: 40.0, y_tolerance: 2.0, hold: 10.0}
     exit_when_done: true

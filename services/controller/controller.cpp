@@ -82,7 +82,7 @@ std::string OnboardController::set_path(const msg::Path& m)
   close_interval(false);
   ++counters_.paths_applied;
   if (params_.kind == "irl" && !policy_) {
-    // The LQR initial policy (ALGORITHM.md 7) needs v_d: it is built with the first path.
+    // The LQR initial policy (docs/algorithm.md section 7) needs v_d: it is built with the first path.
     auto basis = std::shared_ptr<const control::CriticBasis>(control::make_basis(params_.basis, params_.basis_params));
     PolicyDefinition def;
     def.version = 0;

@@ -21,7 +21,7 @@ struct ControllerParams {
   bool publish_samples = true;        // irl only
   double control_period = 0.02;       // grid of the stale-state watchdog [s] (the sim's dt in lockstep)
   double state_timeout = 0.5;         // state older than this -> safe command [s]
-  std::string heading_source = "heading";  // heading | course: which angle the error uses (ALGORITHM.md 10)
+  std::string heading_source = "heading";  // heading | course: the angle the error uses (docs/algorithm.md §10)
   double max_step_gap = 0.2;          // a state gap longer than this drops the open IRL interval [s]
 
   static config::Schema schema();

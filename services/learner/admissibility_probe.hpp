@@ -1,5 +1,5 @@
-// Admissibility probe of the initial policy (ALGORITHM.md 7: "before training, the learner checks
-// admissibility of the initial policy on probe episodes and reports the fraction that converge").
+// Admissibility probe of the initial policy (docs/algorithm.md section 7: before training, the learner
+// flies the initial policy on probe episodes and reports the fraction that converge).
 // In training mode the learner first flies `probe.episodes` episodes of `probe.duration` from random
 // starts in the training box with the initial policy and classifies each from its IRL samples, with
 // the definition of the offline `evaluate` (learning/tracking_evaluation.hpp): converged when

@@ -16,7 +16,7 @@ struct LearnerParams {
   std::vector<std::string> vehicles{"/uav1"};  // namespaces whose samples train the one shared policy
   std::string basis = "trig9";
   std::vector<double> basis_params{50.0};
-  std::string initial_policy_file;            // "" = the LQR initial policy (ALGORITHM.md 7)
+  std::string initial_policy_file;  // "" = the LQR initial policy (docs/algorithm.md section 7)
   learning::UpdateRule rule = learning::UpdateRule::least_squares;
   learning::GradientRuleParams gradient;
   learning::LeastSquaresParams least_squares;

@@ -1,5 +1,5 @@
 // The mission planner's logic, without DDS: a mission (path + v_d + input box) is validated
-// (ALGORITHM.md section 2: the path builds, Assumption 1 holds along it, naming the offending arc
+// (docs/algorithm.md section 2: the path builds, Assumption 1 holds along it, naming the offending arc
 // length) before it replaces the current one; a refused mission leaves the current one in place.
 #pragma once
 

@@ -1,4 +1,4 @@
-# curvetrack-report: metrics (ALGORITHM.md section 9) and figures from MCAP recordings. No DDS
+# curvetrack-report: metrics (docs/algorithm.md section 9) and figures from MCAP recordings. No DDS
 # entities: it only decodes the recorded CDR payloads with the generated types.
 curvetrack_add_library(curvetrack_report_lib
   SOURCES recording.cpp report_params.cpp report.cpp

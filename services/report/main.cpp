@@ -1,5 +1,5 @@
 // curvetrack-report RUN.mcap [RUN2.mcap ...] --out DIR [--label NAME ...] [--ns NS] ...:
-// the metrics of ALGORITHM.md section 9 and the paper's figures from recordings (see --help).
+// the metrics of docs/algorithm.md section 9 and the paper's figures from recordings (see --help).
 // Exit codes: 0 ok; 1 the output could not be written; 2 bad arguments, an unreadable, truncated
 // or corrupt recording (named with its byte offset), or a recording without the topics needed.
 #include <iostream>

@@ -29,7 +29,7 @@ double number(const std::string& flag, const std::string& text)
 std::string ReportParams::usage()
 {
   return "usage: curvetrack-report RUN.mcap [RUN2.mcap ...] --out DIR [options]\n"
-         "  Metrics (ALGORITHM.md section 9) and figures from curvetrack recordings: writes\n"
+         "  Metrics (docs/algorithm.md section 9) and figures from curvetrack recordings: writes\n"
          "  DIR/report.md, DIR/metrics.csv and SVG figures.\n"
          "options:\n"
          "  --out DIR                output folder (created if needed)\n"
