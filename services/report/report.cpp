@@ -107,6 +107,16 @@ std::vector<std::string> run_labels(const std::vector<RecordedRun>& runs, const 
   return out;
 }
 
+std::string path_from_report(const std::string& path, const std::string& out_dir)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path from = fs::absolute(out_dir.empty() ? fs::path(".") : fs::path(out_dir), ec).lexically_normal();
+  const fs::path to = fs::absolute(path, ec).lexically_normal();
+  const fs::path relative = ec ? fs::path() : to.lexically_relative(from);
+  return relative.empty() ? path : relative.generic_string();
+}
+
 std::vector<ReportRun> make_report_runs(std::vector<RecordedRun> recordings, const ReportParams& params)
 {
   const auto labels = run_labels(recordings, params.labels);
@@ -116,6 +126,7 @@ std::vector<ReportRun> make_report_runs(std::vector<RecordedRun> recordings, con
     r.label = labels[i];
     r.color = kRunColors[i % (sizeof kRunColors / sizeof kRunColors[0])];
     r.recording = std::move(recordings[i]);
+    r.file = path_from_report(r.recording.file, params.out_dir);
     if (r.recording.has_flight) r.metrics = metrics::compute_run_metrics(r.recording.data, params.metrics);
     runs.push_back(std::move(r));
   }
@@ -132,14 +143,14 @@ std::string metrics_csv(const std::vector<ReportRun>& runs)
   for (const auto& r : runs) {
     if (!has_flight(r)) continue;
     const auto& m = *r.metrics;
-    out << csv_text(r.label) << ',' << csv_text(r.recording.file) << ',' << csv_text(r.recording.controller) << ','
+    out << csv_text(r.label) << ',' << csv_text(r.file) << ',' << csv_text(r.recording.controller) << ','
         << r.recording.episode << ',' << csv_number(m.duration) << ',' << m.tracking_samples << ','
         << csv_number(m.cross_track_rmse) << ',' << csv_number(m.cross_track_rmse_all) << ','
-        << csv_number(m.heading_rmse) << ',' << csv_number(m.heading_rmse_all) << ','
-        << csv_number(m.along_track_rmse) << ',' << csv_number(m.along_track_rmse_all) << ','
-        << csv_number(m.max_cross_track_near_curvature_changes) << ',' << m.curvature_change_points << ','
-        << csv_number(m.cost) << ',' << csv_number(m.control_effort) << ',' << csv_number(m.control_effort_v) << ','
-        << csv_number(m.control_effort_w) << ',' << m.commands << ',' << m.commands_outside_box << ','
+        << csv_number(m.heading_rmse) << ',' << csv_number(m.heading_rmse_all) << ',' << csv_number(m.along_track_rmse)
+        << ',' << csv_number(m.along_track_rmse_all) << ',' << csv_number(m.max_cross_track_near_curvature_changes)
+        << ',' << m.curvature_change_points << ',' << csv_number(m.cost) << ',' << csv_number(m.control_effort) << ','
+        << csv_number(m.control_effort_v) << ',' << csv_number(m.control_effort_w) << ',' << m.commands << ','
+        << m.commands_outside_box << ','
         << (m.sim_clipped_commands ? std::to_string(*m.sim_clipped_commands) : std::string()) << ','
         << csv_number(m.convergence_time) << '\n';
   }
@@ -305,7 +316,7 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const ReportPara
   md << "## Runs\n\n";
   for (const auto& r : runs) {
     const auto& rec = r.recording;
-    md << "- **" << md_text(r.label) << "** — `" << rec.file << "`";
+    md << "- **" << md_text(r.label) << "** — `" << r.file << "`";
     if (rec.has_flight) {
       md << ": controller `" << rec.controller << "`, episode " << rec.episode << ", " << rec.data.tracking.size()
          << " tracking samples, " << rec.commands.size() << " commands";
@@ -356,11 +367,12 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const ReportPara
      << mp.convergence_window << " s (the convergence window; \"all\": the whole run).\n"
      << "- **max |y_e| near curvature changes**: the largest |y_e| at t >= " << mp.convergence_window
      << " s while the VTP is within " << mp.corner_half_width
-     << " m of arc length of a curvature change point of the path: a sign change of kappa, or the peak (the middle of a flat "
+     << " m of arc length of a curvature change point of the path: a sign change of kappa, or the peak (the middle of "
+        "a flat "
         "peak) of |dkappa/ds| in each stretch where |dkappa/ds| >= "
      << mp.curvature.rate_fraction
      << " x its maximum over the path (entering and leaving each bend), from the path's samples.\n"
-     << "- **cost J**: integral of `cost_rate` = E(x_e) + U(u_tilde) (ALGORITHM.md section 5) over the run.\n"
+     << "- **cost J**: integral of `cost_rate` = E(x_e) + U(u_tilde) (docs/algorithm.md section 5) over the run.\n"
      << "- **control effort**: integral of u_tilde' R u_tilde dt with R = I, i.e. of u_tilde_v^2 + u_tilde_w^2 "
         "(the feedback added to the feed-forward), over the run.\n"
      << "- **commands outside box**: commands with u_v outside [v_min, v_max] or |u_w| > w_max of the path's box "

@@ -20,7 +20,11 @@ struct ReportRun {
   RecordedRun recording;
   std::optional<metrics::RunMetrics> metrics;  // flight runs only
   std::string color;                           // the run's colour in every figure
+  std::string file;  // the recording, relative to the report's folder (no machine path in the report)
 };
+
+// path as the report in out_dir names it: relative to out_dir (both made absolute first).
+std::string path_from_report(const std::string& path, const std::string& out_dir);
 
 // Names the runs: the i-th label, else the controller, else the file name without extension;
 // a repeated name gets "-2", "-3", ...

@@ -481,7 +481,9 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
         lines.append("")
     lines.append("Produced by `%s` on %s (UTC), machine: %s." % (command, started.strftime("%Y-%m-%d %H:%M"), machine()))
     lines.append("The metrics and figures are in [report.md](report.md) and [metrics.csv](metrics.csv) "
-                 "(written by `curvetrack-report`); the learned policy is [trained_policy.yaml](trained_policy.yaml).")
+                 "(written by `curvetrack-report`); the learned policy is [trained_policy.yaml](trained_policy.yaml). "
+                 "They name the recordings relative to the run's `report/` folder: the MCAP files stay in the "
+                 "run's output folder (`--out`) and are not published.")
     lines.append("")
     lines.append("## Wall times")
     lines.append("| phase | wall [s] |")
@@ -504,7 +506,7 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                          ", batch 2000, sample spacing 0.5 s, relative tolerance 0.01, at most 30 iterations",
                          iterations if iterations is not None else "?"))
         if probe:
-            lines.append("* **Admissibility probe** (ALGORITHM.md section 7, before training): the initial LQR policy %s." % probe)
+            lines.append("* **Admissibility probe** (docs/algorithm.md section 7, before training): the initial LQR policy %s." % probe)
     lines.append("* **Phase 2 (evaluation)**: `curvetrack-sim` 6-DOF fixed wing (successive-loop-closure autopilot) in "
                  "lockstep, the lighter airframe variant that can fly the HIL box (mass 7.0 kg, airspeed_min 11 m/s, "
                  "design airspeed 15 m/s; the published 13.5 kg Aerosonde cannot fly below 14.5 m/s: docs/aircraft.md), "
@@ -517,9 +519,9 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                  "normal, heading %.2f rad to the left of the path tangent (pointing away from the path)." % (
                      pose[0], pose[1], pose[2], pose[3], HIL["offset"], HIL["heading_error"]))
     lines.append("* **Controllers**: `irl` flies the phase-1 policy (fixed, no learning in flight); `plos`, `nlgl`, `bs` "
-                 "are the baselines of ALGORITHM.md section 8 with their default gains. All four use the same "
+                 "are the baselines of docs/algorithm.md section 8 with their default gains. All four use the same "
                  "feed-forward and `heading_source: %s` (the error uses the estimator's ground-velocity direction, "
-                 "as production trackers do in wind: ALGORITHM.md section 10)." % HIL["heading_source"])
+                 "as production trackers do in wind: docs/algorithm.md section 10)." % HIL["heading_source"])
     lines.append("")
     lines.append("## Per flight (sim run summaries)")
     lines.append("| controller | steps | steps/s | lockstep timeouts | sim clipped commands |")

@@ -18,6 +18,7 @@
 #include "curvetrack_msgs/SimTruthPubSubTypes.h"
 #include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
 #include "recording_builder.hpp"
+#include "report/report.hpp"
 #include "report/report_params.hpp"
 #include "support/process.hpp"
 #include "xml_check.hpp"
@@ -303,6 +304,11 @@ TEST_F(ReportTest, ComparesRunsAndDrawsTheWeightHistoryOfATrainingRecording)
   EXPECT_TRUE(contains(md, "5 policy versions")) << md;
   EXPECT_TRUE(contains(md, "last: phase 'converged', iteration 4, policy version 5")) << md;
   EXPECT_TRUE(contains(md, "](weights_training.svg)")) << md;
+  // Recordings are named relative to the report's folder, never by a machine path.
+  EXPECT_TRUE(contains(md, "- **irl** — `../learned.mcap`")) << md;
+  EXPECT_TRUE(contains(md, "- **training** — `../training.mcap`")) << md;
+  EXPECT_FALSE(contains(md, dir_)) << md;
+  EXPECT_EQ(rows["bs"].at("file"), "../bs.mcap");
 
   // Nine weights over five iterations, and ||delta W|| over the four steps.
   const auto sizes = polyline_sizes(file("paper/weights_training.svg"));
@@ -441,6 +447,16 @@ TEST_F(ReportTest, BadArgumentsExitWithTwo)
   const auto r = run_report({file("good.mcap"), "--out", file("good.mcap") + "/sub"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, file("good.mcap") + "/sub")) << r.err;
+}
+
+TEST(ReportPaths, AreRelativeToTheReportFolder)
+{
+  EXPECT_EQ(report::path_from_report("/runs/a/irl.mcap", "/runs/a/report"), "../irl.mcap");
+  EXPECT_EQ(report::path_from_report("/runs/a/report/x.mcap", "/runs/a/report/"), "x.mcap");
+  EXPECT_EQ(report::path_from_report("/data/x.mcap", "/runs/a/report"), "../../../data/x.mcap");
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(report::path_from_report("rec/b.mcap", "out"), "../rec/b.mcap");
+  EXPECT_EQ(report::path_from_report(cwd + "/rec/b.mcap", "out"), "../rec/b.mcap");
 }
 
 TEST(ReportParams, ParsesTheExperimentCommandLine)
