@@ -5,6 +5,7 @@
 
 #include "config/params_file.hpp"
 #include "names/names.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::config {
 namespace {
@@ -194,8 +195,9 @@ std::string help_text(const std::string& program, const Schema& schema, const Co
 
 void exit_with_input_error(const std::string& program, const InputError& e)
 {
-  std::cerr << program_name(program) << ": error: " << e.what() << std::endl;
-  std::exit(InputError::kExitCode);
+  if (!program.empty()) service::logger().set_program(program);
+  service::log::error(e.what());
+  std::exit(service::kExitBadInput);
 }
 
 Parameters parse_or_exit(int argc, const char* const* argv, const Schema& schema, const CommandLine& extra)
@@ -203,6 +205,7 @@ Parameters parse_or_exit(int argc, const char* const* argv, const Schema& schema
   const std::string program = argc > 0 ? argv[0] : "";
   const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
   try {
+    service::log::init(program.c_str());  // the program's name and CURVETRACK_LOG_LEVEL, before anything logs
     Parameters parsed = parse(args, schema, extra);
     if (parsed.help) {
       std::cout << help_text(program_name(program), schema, extra) << std::flush;

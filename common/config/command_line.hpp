@@ -90,11 +90,11 @@ Parameters parse(const std::vector<std::string>& args, const Schema& schema, con
 // Usage, the common and service flags, and the parameter table.
 std::string help_text(const std::string& program, const Schema& schema, const CommandLine& extra = {});
 
-// Prints "<program>: error: <what>" to stderr and exits with InputError::kExitCode.
+// Logs "<program>: error: <what>" (service/log.hpp) and exits with InputError::kExitCode.
 [[noreturn]] void exit_with_input_error(const std::string& program, const InputError& e);
 
-// parse() for main(): prints --help to stdout and exits 0; prints an InputError to stderr and
-// exits 2.
+// parse() for main(): names the logger after the program and reads its level (log::init); prints
+// --help to stdout and exits 0; logs an InputError (a bad CURVETRACK_LOG_LEVEL too) and exits 2.
 Parameters parse_or_exit(int argc, const char* const* argv, const Schema& schema, const CommandLine& extra = {});
 
 // The typed-struct form: P has `static Schema schema()` and `static P from(const ParameterSet&)`

@@ -10,4 +10,4 @@ add_custom_command(
 
 curvetrack_add_library(curvetrack_dds
   SOURCES endpoint.cpp graph.cpp node.cpp profile.cpp qos.cpp raw_endpoint.cpp shutdown.cpp ${profile_cpp}
-  DEPS curvetrack_msgs curvetrack_core curvetrack_names fastrtps Threads::Threads)
+  DEPS curvetrack_msgs curvetrack_core curvetrack_names curvetrack_log fastrtps Threads::Threads)

@@ -6,11 +6,11 @@
 #include <fastdds/rtps/common/Guid.h>
 
 #include <functional>
-#include <iostream>
 #include <stdexcept>
 
 #include "dds/endpoint_listeners.hpp"
 #include "dds/node_core.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::dds {
 
@@ -114,8 +114,8 @@ void StatusWriterListener::on_publication_matched(fdds::DataWriter*, const fdds:
 void StatusWriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s)
 {
   const std::string policy = qos_policy_name(s.last_policy_id);
-  std::cerr << "[dds] incompatible QoS on " << topic_ << " (writer): a reader requests more than offered: " << policy
-            << "\n";
+  service::log::warn() << "incompatible QoS on " << topic_
+                       << " (writer): a reader requests more than offered: " << policy;
   status_->on_incompatible(policy);
 }
 
@@ -133,8 +133,8 @@ void StatusReaderListener::on_requested_incompatible_qos(fdds::DataReader*,
                                                          const fdds::RequestedIncompatibleQosStatus& s)
 {
   const std::string policy = qos_policy_name(s.last_policy_id);
-  std::cerr << "[dds] incompatible QoS on " << topic_ << " (reader): a writer offers less than requested: " << policy
-            << "\n";
+  service::log::warn() << "incompatible QoS on " << topic_
+                       << " (reader): a writer offers less than requested: " << policy;
   status_->on_incompatible(policy);
 }
 

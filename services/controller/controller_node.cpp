@@ -1,8 +1,7 @@
 #include "controller/controller_node.hpp"
 
-#include <iostream>
-
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 #include "time/rate.hpp"
 
 namespace curvetrack::controller {
@@ -22,10 +21,11 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
   path_sub_ = node_.create_subscription<msg::Path>("mission/path", dds::QosPreset::latched(), [this](const msg::Path& m, const dds::MessageInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::string why = logic_.set_path(m);
-    if (!why.empty()) log_once("path", why);
+    if (!why.empty())
+      service::log::warn_once("controller:path", why);
     else {
-      std::cout << "controller: path " << m.path_id() << " (" << m.control_points().size() << " control points, v_d " << m.v_d()
-                << ")" << std::endl;
+      service::log::info() << "path " << m.path_id() << " (" << m.control_points().size() << " control points, v_d "
+                           << m.v_d() << ")";
       diagnostics_.set_status(service::Level::kOk, "tracking path " + std::to_string(m.path_id()));
       // A state that came before the path is answered now: in lockstep the sim still waits for it.
       // (No /clock yet in sim time: nothing can have gone stale.)
@@ -39,8 +39,11 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
     std::lock_guard<std::mutex> lock(mutex_);
     std::string why;
     const PolicyDecision d = logic_.offer_policy(m, &why);
-    if (d == PolicyDecision::kApplied) std::cout << "controller: policy " << why << " applied" << std::endl;
-    else if (d != PolicyDecision::kDuplicate) log_once(to_string(d), "learning/policy rejected (" + std::string(to_string(d)) + "): " + why);
+    if (d == PolicyDecision::kApplied)
+      service::log::info() << "policy " << why << " applied";
+    else if (d != PolicyDecision::kDuplicate)
+      service::log::warn_once(std::string("controller:policy:") + to_string(d),
+                              "learning/policy rejected (" + std::string(to_string(d)) + "): " + why);
     sync_counters();
   });
   episode_sub_ = node_.create_subscription<msg::EpisodeStart>("sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
@@ -57,11 +60,14 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
     const std::int64_t rejected_before = logic_.counters().rejected_states;
     auto out = logic_.on_state(m);
     if (logic_.counters().rejected_states > rejected_before)
-      log_once("state:non-finite", node_.resolve_topic_name("state") + " sample rejected: non-finite x, y or heading (counted as rejected_states; no command)");
+      service::log::warn_once(
+          "controller:state:non-finite",
+          node_.resolve_topic_name("state") +
+              " sample rejected: non-finite x, y or heading (counted as rejected_states; no command)");
     if (out) {
       publish(*out);
       if (was_safe) {
-        std::cout << "controller: state is back, leaving the safe command" << std::endl;
+        service::log::info() << "state is back, leaving the safe command";
         diagnostics_.set_status(service::Level::kOk, "tracking");
       }
     }
@@ -81,11 +87,6 @@ void ControllerNode::publish(const StepOutput& out)
   command_pub_->publish(out.command);
   if (out.has_tracking) tracking_pub_->publish(out.tracking);
   if (out.sample) sample_pub_->publish(*out.sample);
-}
-
-void ControllerNode::log_once(const std::string& kind, const std::string& text)
-{
-  if (logged_.insert(kind).second) std::cerr << "controller: " << text << std::endl;
 }
 
 void ControllerNode::sync_counters()
@@ -115,8 +116,8 @@ void ControllerNode::watchdog(const time::TimePoint& now)
     if (auto safe = logic_.safe_command(now.nanoseconds())) {
       command_pub_->publish(*safe);
       if (!was_safe) {
-        std::cerr << "controller: state older than " << logic_.params().state_timeout << " s: safe command u_v = " << safe->u_v()
-                  << ", u_w = 0" << std::endl;
+        service::log::warn() << "state older than " << logic_.params().state_timeout
+                             << " s: safe command u_v = " << safe->u_v() << ", u_w = 0";
         diagnostics_.set_status(service::Level::kError, "stale state: safe command");
       }
     }

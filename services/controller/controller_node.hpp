@@ -9,7 +9,6 @@
 
 #include <memory>
 #include <mutex>
-#include <set>
 #include <string>
 
 #include "controller/controller.hpp"
@@ -29,14 +28,12 @@ class ControllerNode {
   void publish(const StepOutput& out);
   void watchdog(const time::TimePoint& now);
   void sync_counters();
-  void log_once(const std::string& kind, const std::string& text);
 
   dds::Node& node_;
   service::ServiceClock clock_;
   service::Diagnostics diagnostics_;
   std::mutex mutex_;
   OnboardController logic_;
-  std::set<std::string> logged_;
   std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::ControlCommand>> command_pub_;
   std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::TrackingStatus>> tracking_pub_;
   std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::IrlSample>> sample_pub_;

@@ -2,10 +2,9 @@
 // (exit 2 on bad input); then the node runs until SIGINT/SIGTERM.
 #include "controller/controller_node.hpp"  // first: Eigen before Fast DDS
 
-#include <iostream>
-
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 #include "service/node_options.hpp"
 #include "service/run_service.hpp"
 
@@ -19,16 +18,17 @@ int main(int argc, char** argv)
   try {
     if (!params.policy_file.empty()) policy = learning::load_policy_file(params.policy_file);
   } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return InputError::kExitCode;
+    service::log::error(e.what());
+    return service::kExitBadInput;
   }
   const bool use_sim_time = args.values.get_bool("use_sim_time");
   return service::run_service(argv[0], [&] {
     controller::OnboardController logic(params, policy);
     dds::Node node(service::node_options(args));
     controller::ControllerNode service(node, use_sim_time, std::move(logic));
-    std::cout << "controller: " << node.fully_qualified_name() << " kind " << params.kind
-              << (policy ? " policy " + params.policy_file : std::string()) << (use_sim_time ? " (sim time)" : "") << std::endl;
+    curvetrack::service::log::info() << node.fully_qualified_name() << " kind " << params.kind
+                                     << (policy ? " policy " + params.policy_file : std::string())
+                                     << (use_sim_time ? " (sim time)" : "");
     service.run();
     return 0;
   });

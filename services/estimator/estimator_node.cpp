@@ -1,9 +1,8 @@
 #include "estimator/estimator_node.hpp"
 
-#include <iostream>
-
 #include "dds/shutdown.hpp"
 #include "dds/time_msg.hpp"
+#include "service/log.hpp"
 #include "time/rate.hpp"
 
 namespace curvetrack::estimator {
@@ -158,10 +157,10 @@ void EstimatorNode::update_diagnostics()
 
 int EstimatorNode::run()
 {
-  std::cout << "curvetrack-estimator: running, state "
-            << (params_.publish_mode == PublishMode::kClock ? "once per /clock step"
-                                                            : "at " + std::to_string(params_.publish_rate) + " Hz")
-            << std::endl;
+  service::log::info() << "running, state "
+                       << (params_.publish_mode == PublishMode::kClock
+                               ? "once per /clock step"
+                               : "at " + std::to_string(params_.publish_rate) + " Hz");
   if (params_.publish_mode == PublishMode::kClock) {
     while (!dds::Shutdown::wait_for(std::chrono::milliseconds(250))) update_diagnostics();
   } else {
@@ -177,10 +176,10 @@ int EstimatorNode::run()
   }
   update_diagnostics();
   const EstimatorCounters c = estimator_.counters();
-  std::cout << "curvetrack-estimator: states " << c.states << ", gnss " << c.gnss_accepted << ", imu "
-            << c.imu_accepted << ", airspeed " << c.airspeed_accepted << ", late " << c.late_fused
-            << ", outliers " << c.outliers_rejected << ", too old " << c.too_old_rejected << ", reinit gnss "
-            << c.gnss_reinitialisations << ", reinit imu " << c.imu_reinitialisations << std::endl;
+  service::log::info() << "states " << c.states << ", gnss " << c.gnss_accepted << ", imu " << c.imu_accepted
+                       << ", airspeed " << c.airspeed_accepted << ", late " << c.late_fused << ", outliers "
+                       << c.outliers_rejected << ", too old " << c.too_old_rejected << ", reinit gnss "
+                       << c.gnss_reinitialisations << ", reinit imu " << c.imu_reinitialisations;
   return 0;
 }
 

@@ -1,11 +1,11 @@
 #include "learner/learner_node.hpp"
 
 #include <cstdio>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::learner {
 
@@ -31,7 +31,7 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       std::lock_guard<std::mutex> lock(mutex_);
       const std::string why = scheduler_.set_path(v, m);
       if (!why.empty()) {
-        std::cerr << "learner: " << v << "/mission/path refused: " << why << std::endl;
+        service::log::warn() << v << "/mission/path refused: " << why;
         diagnostics_.increment("rejected_paths");
         return;
       }
@@ -91,7 +91,7 @@ void LearnerNode::write_checkpoint()
   try {
     save_checkpoint(learner_.checkpoint(scheduler_.next_episode()), params_.checkpoint_file);
   } catch (const std::exception& e) {
-    std::cerr << "learner: checkpoint failed: " << e.what() << std::endl;
+    service::log::error() << "checkpoint failed: " << e.what();
     diagnostics_.increment("checkpoint_failures");
   }
 }
@@ -110,16 +110,16 @@ void LearnerNode::start_probe()
 {
   probing_ = true;
   scheduler_.set_episode_duration(params_.probe.duration);
-  std::cout << "learner: probing the initial policy (version " << learner_.version() << ") on " << params_.probe.episodes
-            << " episodes of " << params_.probe.duration << " s" << std::endl;
+  service::log::info() << "probing the initial policy (version " << learner_.version() << ") on "
+                       << params_.probe.episodes << " episodes of " << params_.probe.duration << " s";
 }
 
 void LearnerNode::end_probe()
 {
   probing_ = false;
   const ProbeResult& r = probe_.result();
-  std::cout << "learner: probe: the initial policy " << r.describe() << " (|y_e| < " << params_.probe.y_tolerance << " m for the last "
-            << params_.probe.hold << " s)" << std::endl;
+  service::log::info() << "probe: the initial policy " << r.describe() << " (|y_e| < " << params_.probe.y_tolerance
+                       << " m for the last " << params_.probe.hold << " s)";
   diagnostics_.counter("probe_episodes") = r.probed;
   diagnostics_.counter("probe_converged") = r.converged;
   diagnostics_.counter("probe_bounded") = r.bounded;
@@ -135,12 +135,12 @@ void LearnerNode::note_waiting_for_path() const
 {
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
   std::ostringstream line;
-  line << "learner: waiting for a mission path";
+  line << "waiting for a mission path";
   if (waited >= 1.0) line << " (" << static_cast<int>(waited) << " s)";
   line << " on";
   for (const auto& [vehicle, io] : io_)
     line << " " << io.path_sub->topic_name() << " (" << io.path_sub->matched_count() << " writers matched)";
-  std::cout << line.str() << std::endl;
+  service::log::info(line.str());
 }
 
 int LearnerNode::run()
@@ -166,14 +166,15 @@ int LearnerNode::run()
       try {
         learner_.start(first_path_->v_d(), box, resume_, initial_);
       } catch (const std::exception& e) {
-        std::cerr << "learner: error: " << e.what() << std::endl;
-        return 2;
+        service::log::error(e.what());
+        return service::kExitBadInput;
       }
       iteration_at_start_ = learner_.iteration();
       started_at_ = std::chrono::steady_clock::now();
-      std::cout << "learner: " << (resume_ ? "resumed from " + params_.checkpoint_file + " at" : std::string("starting at"))
-                << " iteration " << learner_.iteration() << ", policy version " << learner_.version() << " (" << learner_.basis().name()
-                << ", rule " << learning::to_string(params_.rule) << ", batch " << params_.batch_size << ")" << std::endl;
+      service::log::info() << (resume_ ? "resumed from " + params_.checkpoint_file + " at" : std::string("starting at"))
+                           << " iteration " << learner_.iteration() << ", policy version " << learner_.version() << " ("
+                           << learner_.basis().name() << ", rule " << learning::to_string(params_.rule) << ", batch "
+                           << params_.batch_size << ")";
       write_checkpoint();
       publish_policy();
       await_switch();
@@ -221,20 +222,21 @@ int LearnerNode::run()
       const UpdateOutcome o = learner_.update();
       if (!o.accepted) {
         ++refused_batches_;
-        std::cerr << "learner: batch refused (" << o.reason << "), condition " << o.condition << std::endl;
+        service::log::warn() << "batch refused (" << o.reason << "), condition " << o.condition;
         continue;
       }
       char line[256];
-      std::snprintf(line, sizeof line,
-                    "learner: iteration %d version %u ||dW|| = %.6g samples %zu (total %llu) condition %.3g residual %.3g ETA %.1f s",
-                    learner_.iteration(), learner_.version(), o.delta, o.samples, static_cast<unsigned long long>(learner_.samples_received()),
-                    o.condition, o.residual, eta());
+      std::snprintf(
+          line, sizeof line,
+          "iteration %d version %u ||dW|| = %.6g samples %zu (total %llu) condition %.3g residual %.3g ETA %.1f s",
+          learner_.iteration(), learner_.version(), o.delta, o.samples,
+          static_cast<unsigned long long>(learner_.samples_received()), o.condition, o.residual, eta());
       // Checkpoint before publishing: a restarted learner never republishes a version older than
       // one a controller already flies (it would reject it and every later sample would be dropped).
       write_checkpoint();
       publish_policy();
       await_switch();
-      std::cout << line << std::endl;
+      service::log::info(line);
       publish_status(phase);
       phase = "collecting";
     }
@@ -262,13 +264,14 @@ int LearnerNode::run()
         comment << "curvetrack-learner: " << learning::to_string(params_.rule) << ", " << learner_.iteration() << " iterations, "
                 << (learner_.converged() ? "converged" : "not converged");
         learning::save_policy_file(learner_.policy_file(), params_.output_policy, comment.str());
-        std::cout << "learner: wrote " << params_.output_policy << std::endl;
+        service::log::info() << "wrote " << params_.output_policy;
       } catch (const std::exception& e) {
-        std::cerr << "learner: cannot write the policy: " << e.what() << std::endl;
+        service::log::error() << "cannot write the policy: " << e.what();
         exit_code = 1;
       }
     }
-    std::cout << "learner: done: " << phase << " at iteration " << learner_.iteration() << ", version " << learner_.version() << std::endl;
+    service::log::info() << "done: " << phase << " at iteration " << learner_.iteration() << ", version "
+                         << learner_.version();
   }
   // Let reliable readers get the last status and policy before the participant goes.
   lock.unlock();

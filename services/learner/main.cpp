@@ -2,10 +2,9 @@
 // DDS entity exists (exit 2 on bad input).
 #include "learner/learner_node.hpp"  // first: Eigen before Fast DDS
 
-#include <iostream>
-
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 #include "service/node_options.hpp"
 #include "service/run_service.hpp"
 
@@ -21,8 +20,8 @@ int main(int argc, char** argv)
     if (params.resume && !params.checkpoint_file.empty()) resume = learner::load_checkpoint(params.checkpoint_file);
     if (!params.initial_policy_file.empty()) initial = learning::load_policy_file(params.initial_policy_file);
   } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << std::endl;
-    return InputError::kExitCode;
+    service::log::error(e.what());
+    return service::kExitBadInput;
   }
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));

@@ -16,6 +16,7 @@
 #include "core/input_error.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
+#include "service/log.hpp"
 
 namespace {
 
@@ -135,7 +136,8 @@ int usage(int code)
 
 int main(int argc, char** argv)
 {
-  constexpr int kBadInput = curvetrack::InputError::kExitCode;
+  namespace service = curvetrack::service;
+  constexpr int kBadInput = service::kExitBadInput;
   std::string file;
   bool verify_all = false;
   for (int i = 1; i < argc; ++i) {
@@ -143,7 +145,7 @@ int main(int argc, char** argv)
     if (arg == "-h" || arg == "--help") return usage(0);
     if (arg == "--verify") verify_all = true;
     else if (!arg.empty() && arg[0] == '-') {
-      std::cerr << "curvetrack-mcap-info: unknown option '" << arg << "'\n";
+      service::log::error() << "unknown option '" << arg << "'";
       return usage(kBadInput);
     } else if (file.empty()) file = arg;
     else return usage(kBadInput);
@@ -167,17 +169,17 @@ int main(int argc, char** argv)
       scan(reader, c);
     } catch (const FormatError& e) {
       print(file, reader.file_size(), c, "read up to the error");
-      std::cerr << "curvetrack-mcap-info: " << e.what() << "\n";
+      service::log::error() << e.what();
       if (e.kind() == FormatError::Kind::Truncated)
-        std::cerr << "curvetrack-mcap-info: a recording cut off (e.g. its recorder was killed) can be rewritten with "
-                     "`curvetrack-recorder --recover FILE`\n";
+        service::log::error() << "a recording cut off (e.g. its recorder was killed) can be rewritten with "
+                                 "`curvetrack-recorder --recover FILE`";
       return kBadInput;
     }
     print(file, reader.file_size(), c, verify_all ? "verified: every record read and CRC checked" : "read front to back");
-    if (!summary_problem.empty()) std::cerr << "curvetrack-mcap-info: note: no usable summary: " << summary_problem << "\n";
+    if (!summary_problem.empty()) service::log::warn() << "no usable summary: " << summary_problem;
     return 0;
   } catch (const std::system_error& e) {
-    std::cerr << "curvetrack-mcap-info: " << e.what() << "\n";
+    service::log::error() << e.what();
     return kBadInput;
   }
 }

@@ -3,10 +3,10 @@
 #include "mission_planner/mission_planner_node.hpp"  // first: Eigen before Fast DDS
 
 #include <atomic>
-#include <iostream>
 
 #include "config/command_line.hpp"
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 #include "service/node_options.hpp"
 #include "service/run_service.hpp"
 
@@ -19,8 +19,8 @@ int main(int argc, char** argv)
   mission_planner::MissionPlanner planner(params.box, params.v_d);
   const mission_planner::Outcome first = planner.load_file(params.path_file);
   if (!first.accepted) {
-    std::cerr << argv[0] << ": error: " << first.error << std::endl;
-    return InputError::kExitCode;
+    service::log::error(first.error);
+    return service::kExitBadInput;
   }
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));

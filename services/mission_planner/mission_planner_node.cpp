@@ -1,8 +1,7 @@
 #include "mission_planner/mission_planner_node.hpp"
 
-#include <iostream>
-
 #include "dds/shutdown.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::mission_planner {
 
@@ -40,8 +39,9 @@ void MissionPlannerNode::log_outcome(const Outcome& o, const std::string& what)
   if (o.accepted) {
     diagnostics_.set_status(service::Level::kOk, "path " + std::to_string(planner_.current()->path_id));
   } else {
-    std::cerr << "planner: refused " << what << ": " << o.error << " (keeping path "
-              << (planner_.current() ? std::to_string(planner_.current()->path_id) : std::string("none")) << ")" << std::endl;
+    service::log::warn() << "refused " << what << ": " << o.error << " (keeping path "
+                         << (planner_.current() ? std::to_string(planner_.current()->path_id) : std::string("none"))
+                         << ")";
     diagnostics_.set_status(service::Level::kWarn, "refused a mission: " + o.error);
   }
 }
@@ -51,9 +51,9 @@ void MissionPlannerNode::publish_current()
   if (!planner_.current()) return;
   const Mission& m = *planner_.current();
   path_pub_->publish(to_path_message(m, params_.sample_spacing));
-  std::cout << "planner: published path " << m.path_id << " on " << path_pub_->topic_name() << " (" << m.source
-            << ", length " << m.path.length() << " m, v_d " << m.v_d << " m/s, box [" << m.box.v_min << ", " << m.box.v_max
-            << "] x +-" << m.box.w_max << ")" << std::endl;
+  service::log::info() << "published path " << m.path_id << " on " << path_pub_->topic_name() << " (" << m.source
+                       << ", length " << m.path.length() << " m, v_d " << m.v_d << " m/s, box [" << m.box.v_min << ", "
+                       << m.box.v_max << "] x +-" << m.box.w_max << ")";
 }
 
 void MissionPlannerNode::run()

@@ -1,6 +1,5 @@
 // curvetrack-recorder: records the contract's topics into an MCAP file (see recorder_node.hpp),
 // or with --recover FILE rewrites a file cut by SIGKILL as a complete indexed one.
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -12,7 +11,9 @@
 #include "mcap/recover.hpp"
 #include "recorder/recorder_node.hpp"
 #include "recorder/recorder_params.hpp"
+#include "service/log.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 
 namespace {
 
@@ -27,16 +28,16 @@ int recover_file(const std::string& program, const std::string& input, const std
   try {
     const mcap::RecoveryReport report = mcap::recover(input, target);
     if (in_place) std::filesystem::rename(target, input);
-    std::cout << "[recorder] " << (in_place ? input : output) << ": " << report.describe() << std::endl;
-    return 0;
+    service::log::info() << (in_place ? input : output) << ": " << report.describe();
+    return service::kExitSuccess;
   } catch (const mcap::FormatError& e) {
     std::filesystem::remove(target, ec);
-    std::cerr << program << ": error: cannot recover: " << e.what() << "\n";
-    return InputError::kExitCode;
+    service::log::error() << "cannot recover: " << e.what();
+    return service::kExitBadInput;
   } catch (const std::exception& e) {
     std::filesystem::remove(target, ec);
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return 1;
+    service::log::error(e.what());
+    return service::kExitFailure;
   }
 }
 
@@ -54,17 +55,16 @@ int main(int argc, char** argv)
     config::exit_with_input_error(argv[0], e);
   }
   if (!flags.recover.empty()) return recover_file(argv[0], flags.recover, flags.output);
-  try {
+  // A folder that does not exist is a bad argument (2); a file that cannot be written once
+  // recording is a runtime failure (1, run_service).
+  const std::filesystem::path folder = std::filesystem::path(params.output).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    config::exit_with_input_error(
+        argv[0], InputError("<command line>", "output", 0, "folder '" + folder.string() + "' does not exist"));
+  return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     recorder::RecorderNode recorder(node, params, std::cout);
     return recorder.run();
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  } catch (const std::system_error& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << "\n";
-    return InputError::kExitCode;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -8,7 +8,9 @@
 #include "mcap/format_error.hpp"
 #include "replay/replay_node.hpp"
 #include "replay/replay_params.hpp"
+#include "service/log.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 
 int main(int argc, char** argv)
 {
@@ -21,25 +23,22 @@ int main(int argc, char** argv)
   } catch (const InputError& e) {
     config::exit_with_input_error(argv[0], e);
   }
-  try {
-    dds::Node node(service::node_options(args));
-    return replay::run_replay(node, params, std::cout);
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  } catch (const mcap::FormatError& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << "\n";
-    if (e.kind() == mcap::FormatError::Kind::Truncated)
-      std::cerr << argv[0] << ": if a recorder was killed while writing it, `curvetrack-recorder --recover "
-                << params.file << "` rewrites what it holds as a complete file\n";
-    return InputError::kExitCode;
-  } catch (const std::system_error& e) {
-    std::cerr << argv[0] << ": error: " << params.file << ": " << e.what() << "\n";
-    return InputError::kExitCode;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << argv[0] << ": error: " << params.file << ": " << e.what() << "\n";
-    return InputError::kExitCode;
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  return service::run_service(argv[0], [&] {
+    try {
+      dds::Node node(service::node_options(args));
+      return replay::run_replay(node, params, std::cout);
+    } catch (const mcap::FormatError& e) {
+      service::log::error(e.what());
+      if (e.kind() == mcap::FormatError::Kind::Truncated)
+        service::log::error() << "if a recorder was killed while writing it, `curvetrack-recorder --recover "
+                              << params.file << "` rewrites what it holds as a complete file";
+      return service::kExitBadInput;
+    } catch (const std::system_error& e) {  // the recording cannot be opened or read
+      service::log::error() << params.file << ": " << e.what();
+      return service::kExitBadInput;
+    } catch (const std::invalid_argument& e) {
+      service::log::error() << params.file << ": " << e.what();
+      return service::kExitBadInput;
+    }
+  });
 }

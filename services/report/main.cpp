@@ -11,57 +11,61 @@
 #include "report/recording.hpp"
 #include "report/report.hpp"
 #include "report/report_params.hpp"
+#include "service/log.hpp"
 
 int main(int argc, char** argv)
 {
   using namespace curvetrack;
-  constexpr int kBadInput = InputError::kExitCode;
   report::ReportParams params;
   try {
+    service::log::init(argv[0]);
     params = report::ReportParams::parse(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const InputError& e) {
-    std::cerr << "curvetrack-report: " << e.what() << "\n" << report::ReportParams::usage();
-    return kBadInput;
+    service::log::error(e.what());
+    std::cerr << report::ReportParams::usage();
+    return service::kExitBadInput;
   }
   if (params.help) {
     std::cout << report::ReportParams::usage();
-    return 0;
+    return service::kExitSuccess;
   }
 
   std::vector<report::RecordedRun> recordings;
   for (const auto& file : params.files) {
     try {
-      std::cout << "reading " << file << " ..." << std::endl;
+      service::log::info() << "reading " << file << " ...";
       recordings.push_back(report::read_recording(file, params.ns));
     } catch (const mcap::FormatError& e) {
-      std::cerr << "curvetrack-report: " << e.what() << "\n";
+      service::log::error(e.what());
       if (e.kind() == mcap::FormatError::Kind::Truncated)
-        std::cerr << "curvetrack-report: a recording cut off (e.g. its recorder was killed) can be rewritten with "
-                     "`curvetrack-recorder --recover FILE`\n";
-      return kBadInput;
+        service::log::error(
+            "a recording cut off (e.g. its recorder was killed) can be rewritten with "
+            "`curvetrack-recorder --recover FILE`");
+      return service::kExitBadInput;
     } catch (const InputError& e) {
-      std::cerr << "curvetrack-report: " << e.what() << "\n";
-      return kBadInput;
+      service::log::error(e.what());
+      return service::kExitBadInput;
     }
   }
 
   try {
     const auto runs = report::make_report_runs(std::move(recordings), params);
     for (const auto& r : runs) {
-      std::cout << "  " << r.label << ": ";
+      auto line = service::log::info();
+      line << "  " << r.label << ": ";
       if (r.metrics)
-        std::cout << r.recording.data.tracking.size() << " tracking samples, cross-track RMSE "
-                  << r.metrics->cross_track_rmse << " m\n";
+        line << r.recording.data.tracking.size() << " tracking samples, cross-track RMSE "
+             << r.metrics->cross_track_rmse << " m";
       else
-        std::cout << r.recording.policies.size() << " policy versions (no flight metrics)\n";
+        line << r.recording.policies.size() << " policy versions (no flight metrics)";
     }
-    for (const auto& path : report::write_report(runs, params)) std::cout << "wrote " << path << "\n";
+    for (const auto& path : report::write_report(runs, params)) service::log::info() << "wrote " << path;
   } catch (const std::invalid_argument& e) {  // data the metrics cannot use (e.g. times going backwards)
-    std::cerr << "curvetrack-report: " << e.what() << "\n";
-    return kBadInput;
+    service::log::error(e.what());
+    return service::kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "curvetrack-report: " << e.what() << "\n";
-    return 1;
+    service::log::error(e.what());
+    return service::kExitFailure;
   }
-  return 0;
+  return service::kExitSuccess;
 }

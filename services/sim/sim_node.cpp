@@ -10,6 +10,7 @@
 
 #include "dds/shutdown.hpp"
 #include "dds/time_msg.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::sim {
 
@@ -224,18 +225,13 @@ SimNode::~SimNode()
   }
 }
 
-void SimNode::log_once(const std::string& kind, const std::string& what)
-{
-  std::lock_guard<std::mutex> lock(log_mutex_);
-  if (logged_.insert(kind).second) std::cerr << "curvetrack-sim: " << what << " (logged once per kind)" << std::endl;
-}
-
 void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
 {
   const std::int64_t stamp_ns = dds::from_time_msg(m.state_stamp());
   if (!std::isfinite(m.u_v()) || !std::isfinite(m.u_w()))  // still this step's answer: the box holds the last valid one
-    log_once("command:non-finite", "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
-                                       " (the last valid command is flown, counted as non_finite_commands)");
+    service::log::warn_once("sim:command:non-finite",
+                            "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
+                                " (the last valid command is flown, counted as non_finite_commands)");
   std::unique_lock<std::mutex> lock(command_mutex_);
   VehicleIo& io = *io_[i];
   if (params_.mode == SimMode::kLockstep) {
@@ -269,8 +265,9 @@ void SimNode::on_sim_command(std::size_t i, const msg::SimCommand& m)
   }
   if (!why.empty()) {
     diagnostics_->increment("rejected_sim_commands");
-    log_once("sim_command:" + why, "rejected a " + io_[i]->ns + "/sim/command" + " sample (kind " +
-                                       std::to_string(m.kind()) + ", vehicle '" + m.vehicle() + "'): " + why);
+    service::log::warn_once("sim:sim_command:" + why, "rejected a " + io_[i]->ns + "/sim/command" + " sample (kind " +
+                                                          std::to_string(m.kind()) + ", vehicle '" + m.vehicle() +
+                                                          "'): " + why);
   }
 }
 
@@ -285,7 +282,8 @@ void SimNode::on_path(std::size_t i, const msg::Path& m)
   } catch (const std::exception& e) {
     ++rejected_paths_;
     diagnostics_->increment("rejected_paths");
-    log_once("path", "rejected a " + io_[i]->ns + "/mission/path" + " sample (control_points): " + e.what());
+    service::log::warn_once("sim:path",
+                            "rejected a " + io_[i]->ns + "/mission/path" + " sample (control_points): " + e.what());
   }
 }
 
@@ -320,8 +318,7 @@ void SimNode::wait_for_peers()
     const std::size_t loop_peers = io.command_sub->matched_count() + (io.state || !io.gnss ? 0 : io.gnss->matched_count());
     ok = matched([&](auto t) { return io.episode_pub->wait_for_subscribers(loop_peers, t); }) && ok;
     if (!ok) {
-      std::cerr << "curvetrack-sim: " << sim_.vehicle_name(i)
-                << ": peers not all matched within startup_timeout; starting anyway" << std::endl;
+      service::log::warn() << sim_.vehicle_name(i) << ": peers not all matched within startup_timeout; starting anyway";
     }
     if (dds::Shutdown::requested()) return;
   }
@@ -466,10 +463,10 @@ int SimNode::run_lockstep()
       for (auto& io : io_)
         if (io->awaited && !io->ready) {  // steps with its last command
           ++io->timeouts;
-          log_once("timeout:" + io->ns, "lockstep timeout: no " + io->ns + "/control/command for the step at t = " +
-                                            std::to_string(static_cast<double>(awaited_stamp_ns_) * 1e-9) +
-                                            " s within " + std::to_string(params_.lockstep_timeout) +
-                                            " s; stepping with the last command");
+          service::log::warn_once("sim:timeout:" + io->ns,
+                                  "lockstep timeout: no " + io->ns + "/control/command for the step at t = " +
+                                      std::to_string(static_cast<double>(awaited_stamp_ns_) * 1e-9) + " s within " +
+                                      std::to_string(params_.lockstep_timeout) + " s; stepping with the last command");
         }
     const auto commands = claim_step();
     lock.unlock();
@@ -529,11 +526,11 @@ void SimNode::run_realtime()
 int SimNode::run()
 {
   if (params_.mode == SimMode::kLockstep && params_.startup_timeout > 0)
-    std::cout << "curvetrack-sim: waiting up to " << params_.startup_timeout << " s for the controller"
-              << (params_.publish_state ? "" : " and estimator") << std::endl;
+    service::log::info() << "waiting up to " << params_.startup_timeout << " s for the controller"
+                         << (params_.publish_state ? "" : " and estimator");
   wait_for_peers();
-  std::cout << "curvetrack-sim: running " << sim_.vehicle_count() << " " << to_string(params_.model)
-            << " vehicle(s) in " << to_string(params_.mode) << " mode, dt " << params_.dt << " s" << std::endl;
+  service::log::info() << "running " << sim_.vehicle_count() << " " << to_string(params_.model) << " vehicle(s) in "
+                       << to_string(params_.mode) << " mode, dt " << params_.dt << " s";
   const auto start = Clock::now();
   if (params_.mode == SimMode::kLockstep) run_lockstep();
   else run_realtime();
@@ -549,7 +546,7 @@ int SimNode::run()
     std::ofstream f(params_.summary_file);
     f << text;
     if (!f) {
-      std::cerr << "curvetrack-sim: cannot write summary_file '" << params_.summary_file << "'" << std::endl;
+      service::log::error() << "cannot write summary_file '" << params_.summary_file << "'";
       return 1;
     }
   }

@@ -10,7 +10,6 @@
 #include <mutex>
 #include <optional>
 #include <utility>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -73,7 +72,6 @@ class SimNode {
   bool run_complete() const;  // max_steps or duration reached (sim_mutex_ held)
   void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
   void update_diagnostics();
-  void log_once(const std::string& kind, const std::string& what);
 
   dds::Node& node_;
   SimParams params_;
@@ -94,8 +92,6 @@ class SimNode {
   std::uint64_t step_serial_ = 0;
   bool finished_ = false;
   std::atomic<std::uint64_t> rejected_paths_{0};
-  std::mutex log_mutex_;
-  std::set<std::string> logged_;
   double wall_seconds_ = 0.0;
 };
 

@@ -6,6 +6,7 @@
 #include "core/input_error.hpp"
 #include "dds/shutdown.hpp"
 #include "service/node_options.hpp"
+#include "service/run_service.hpp"
 #include "topic/topic_command.hpp"
 #include "topic/topic_node.hpp"
 #include "topic/topic_views.hpp"
@@ -25,13 +26,8 @@ int main(int argc, char** argv)
   } catch (const std::invalid_argument& e) {
     config::exit_with_input_error(argv[0], InputError("<command line>", "--type", 0, e.what()));
   }
-  try {
+  return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     return topic::run_topic(node, command, std::cout, std::cerr);
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  } catch (const std::exception& e) {
-    std::cerr << argv[0] << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
