@@ -16,6 +16,7 @@
 #include "learning/tracking_evaluation.hpp"
 #include "learning/training_config.hpp"
 #include "path/path_file.hpp"
+#include "service/log.hpp"
 
 namespace curvetrack::offline {
 
@@ -282,10 +283,11 @@ int run_train(const Options& o, std::ostream& out)
 int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
+  service::Logger log("curvetrack-offline", out, err);  // the one logger's format, on these streams
   try {
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
       (args.empty() ? err : out) << usage();
-      return args.empty() ? 2 : 0;
+      return args.empty() ? service::kExitBadInput : service::kExitSuccess;
     }
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
@@ -296,17 +298,18 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
       return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt"}), out);
     throw UsageError("unknown command '" + command + "' (expected episode, train or evaluate)");
   } catch (const UsageError& e) {
-    err << "curvetrack-offline: " << e.what() << "\n" << usage();
-    return 2;
+    log.write(service::LogLevel::kError, e.what());
+    err << usage();
+    return service::kExitBadInput;
   } catch (const InputError& e) {
-    err << "curvetrack-offline: " << e.what() << "\n";
-    return InputError::kExitCode;
+    log.write(service::LogLevel::kError, e.what());
+    return service::kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    err << "curvetrack-offline: " << e.what() << "\n";
-    return 2;
+    log.write(service::LogLevel::kError, e.what());
+    return service::kExitBadInput;
   } catch (const std::exception& e) {
-    err << "curvetrack-offline: error: " << e.what() << "\n";
-    return 1;
+    log.write(service::LogLevel::kError, e.what());
+    return service::kExitFailure;
   }
 }
 
