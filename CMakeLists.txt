@@ -27,7 +27,26 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 include(cmake/CurvetrackHelpers.cmake)
 
+# Warnings are errors in our code (the generated IDL code is built with -w and its headers are
+# system headers: not ours to fix). Off only for a compiler the project is not tested with.
+option(CURVETRACK_WERROR "Treat compiler warnings in our code as errors" ON)
 add_compile_options(-Wall -Wextra)
+if(CURVETRACK_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Sanitizer builds (deploy/run-tests.sh --sanitize address|thread, docs/testing.md): the whole tree,
+# generated code included, with frame pointers for readable stacks.
+set(CURVETRACK_SANITIZE "" CACHE STRING "Sanitizers: address (ASan + UBSan), thread (TSan), or empty")
+if(CURVETRACK_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(CURVETRACK_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT CURVETRACK_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "CURVETRACK_SANITIZE: '${CURVETRACK_SANITIZE}' is not one of address, thread (or empty)")
+endif()
 
 add_subdirectory(idl)
 curvetrack_add_subdirectories(common)

@@ -2,7 +2,7 @@
 
 # Add every immediate child folder of DIR that has a CMakeLists.txt (components are added by
 # creating their folder; no central list to edit).
-# CURVETRACK_COMPONENTS (a developer option, e.g. "core;names;dds"): when set, only folders of
+# CURVETRACK_COMPONENTS (a developer option, e.g. "core;names;service;dds"): when set, only folders of
 # those names are added — to build one part while another is half-written.
 set(CURVETRACK_COMPONENTS "" CACHE STRING "Only add the folders of these names (empty: all)")
 function(curvetrack_add_subdirectories dir)
@@ -42,8 +42,15 @@ function(curvetrack_add_executable name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-# curvetrack_add_gtest(NAME SOURCES a.cpp ... [DEPS target ...] [LABELS unit|integration] [TIMEOUT s])
-# A GoogleTest executable in build/tests/, its cases registered with CTest one by one.
+# The test sets of the sanitizer builds (deploy/run-tests.sh --sanitize, docs/testing.md), as CTest
+# labels: "asan" (ASan + UBSan): every unit and integration test but those labelled slow; "tsan":
+# the unit tests of the DDS layer, the service library and the services (tests/ folders matching
+# CURVETRACK_TSAN_FOLDERS). Each set also gets a target that builds just it: tests-asan, tests-tsan.
+set(CURVETRACK_TSAN_FOLDERS "^(common/dds|common/service|services/.+)$")
+
+# curvetrack_add_gtest(NAME SOURCES a.cpp ... [DEPS target ...] [LABELS unit|integration [slow]] [TIMEOUT s])
+# A GoogleTest executable in build/tests/, its cases registered with CTest one by one, labelled
+# with LABELS (default unit), its folder under tests/ (e.g. common/dds) and its sanitizer sets.
 function(curvetrack_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
@@ -52,13 +59,28 @@ function(curvetrack_add_gtest name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+  list(APPEND ARG_LABELS ${folder})
+  if(NOT "slow" IN_LIST ARG_LABELS)
+    list(APPEND ARG_LABELS asan)
+    set_property(GLOBAL APPEND PROPERTY CURVETRACK_TESTS_asan ${name})
+  endif()
+  if("unit" IN_LIST ARG_LABELS AND folder MATCHES "${CURVETRACK_TSAN_FOLDERS}")
+    list(APPEND ARG_LABELS tsan)
+    set_property(GLOBAL APPEND PROPERTY CURVETRACK_TESTS_tsan ${name})
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} curvetrack_test_support GTest::gtest GTest::gmock GTest::gtest_main)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  # The labels are set after discovery: CMake 3.25's discovery splits a list-valued property.
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file}
+    "foreach(t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
 # curvetrack_add_benchmark(NAME SOURCES a.cpp ... [DEPS target ...]): a Google Benchmark in build/bench/.

@@ -33,5 +33,7 @@ add_custom_command(
 add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp})
 # Generated code is not ours to fix: no warnings from it.
 target_compile_options(curvetrack_msgs PRIVATE -w)
-target_include_directories(curvetrack_msgs PUBLIC ${CMAKE_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# SYSTEM: warnings in the generated headers do not fail -Werror in the code that includes them.
+target_include_directories(curvetrack_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(curvetrack_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(curvetrack_msgs PUBLIC fastrtps fastcdr)

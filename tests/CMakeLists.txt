@@ -19,3 +19,13 @@ if(CURVETRACK_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMak
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# tests-asan, tests-tsan: build only the tests (and the executables they start) of one sanitizer
+# set; see curvetrack_add_gtest.
+foreach(set asan tsan)
+  get_property(members GLOBAL PROPERTY CURVETRACK_TESTS_${set})
+  add_custom_target(tests-${set})
+  if(members)
+    add_dependencies(tests-${set} ${members})
+  endif()
+endforeach()

@@ -4,7 +4,7 @@
 curvetrack_add_gtest(test_integration_experiment
   SOURCES test_experiment.cpp
   DEPS curvetrack_test_process
-  LABELS integration
+  LABELS integration slow
   TIMEOUT 180)
 foreach(dep curvetrack-planner curvetrack-sim curvetrack-estimator curvetrack-controller curvetrack-learner
             curvetrack-recorder curvetrack-report)
