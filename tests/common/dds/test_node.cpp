@@ -1,10 +1,15 @@
 // Node construction and in-process publish/subscribe (the cross-process cases are in
 // tests/integration/).
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <fstream>
 #include <mutex>
 #include <thread>
 
@@ -125,4 +130,61 @@ TEST(Node, ASampleArrivingWhileItsSubscriptionIsBeingCreatedIsDelivered)
   stop = true;
   writer.join();
   EXPECT_EQ(subscriptions_that_got_samples, kSubscriptions);
+}
+
+// The profile a node loads is the one its participant runs with. Fast DDS 2.9 reads the factory's
+// default participant QoS once (load_profiles()); a profile loaded after that used to be ignored,
+// and every participant ran on Fast DDS' built-in transports (shared memory plus UDP on every
+// interface, multicast discovery, a 20 s lease) whatever profile was asked for. One profile per
+// process: ctest runs each case in a process of its own.
+namespace {
+bool loaded_elsewhere(const Node& node, const std::string& wanted) { return node.profile() != wanted; }
+}  // namespace
+
+TEST(Profile, TheBuiltInLocalhostProfileIsWhatTheParticipantRuns)
+{
+  Node node(options("profile", "/"));
+  if (loaded_elsewhere(node, "builtin:localhost")) GTEST_SKIP() << "this process loaded " << node.profile() << " first";
+  const auto qos = node.participant()->get_qos();
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 2u);  // shared memory + UDP on 127.0.0.1
+  EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.leaseDuration.seconds, 5);
+  ASSERT_FALSE(qos.wire_protocol().builtin.metatrafficUnicastLocatorList.empty());
+  EXPECT_EQ(eprosima::fastrtps::rtps::IPLocator::toIPv4string(
+                *qos.wire_protocol().builtin.metatrafficUnicastLocatorList.begin()),
+            "127.0.0.1");
+}
+
+TEST(Profile, AProfileFileIsWhatTheParticipantRuns)
+{
+  NodeOptions o = options("profile", "/");
+  o.profile_file = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/profiles/localhost_udp.xml";
+  Node node(o);
+  if (loaded_elsewhere(node, o.profile_file)) GTEST_SKIP() << "this process loaded " << node.profile() << " first";
+  const auto qos = node.participant()->get_qos();
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);  // UDP only: no shared memory
+  EXPECT_NE(
+      std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(qos.transport().user_transports[0]),
+      nullptr);
+}
+
+TEST(Profile, AFileWithoutADefaultParticipantProfileIsAnInputError)
+{
+  const std::string file = curvetrack::test::make_temp_dir("profile") + "/no_default.xml";
+  std::ofstream(file) << R"(<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+  <participant profile_name="not_the_default"><rtps><name>x</name></rtps></participant>
+</profiles></dds>
+)";
+  NodeOptions o = options("profile", "/");
+  o.profile_file = file;
+  try {
+    Node node(o);
+    if (loaded_elsewhere(node, file)) GTEST_SKIP() << "this process loaded " << node.profile() << " first";
+    FAIL() << "a profile without is_default_profile was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is_default_profile"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
 }

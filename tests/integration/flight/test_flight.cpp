@@ -294,10 +294,10 @@ TEST(Flight, LearnerRestartResumesFromItsCheckpoint)
     for (std::size_t i = before; i < obs.commands_.size(); ++i) EXPECT_EQ(obs.commands_[i].policy_version, flown);
     EXPECT_FALSE(obs.commands_.back().safe);
   }
-  // The killed learner's participant lingers in its peers' discovery until its lease ends (5 s).
-  // A learner restarted on its ports before that was, in about 1 of 10 runs on a loaded machine,
-  // never matched by the planner (Fast DDS 2.9, UDP; docs/flight_services.md): restart after it.
-  std::this_thread::sleep_for(6s);
+  // Restarted within the killed participant's lease (5 s), on the ports it had: over UDP the peers
+  // reach the new one at once. (On shared memory they could keep writing into the killed learner's
+  // port segment, which the new one replaces: docs/deployment.md, "Killed processes".)
+  std::this_thread::sleep_for(1s);
   auto again = start("curvetrack-learner", learner_args);
   ASSERT_TRUE(again->wait_for_output("at iteration " + std::to_string(iteration) + ", policy version " + std::to_string(version), 45s))
       << again->describe();
