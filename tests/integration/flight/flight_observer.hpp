@@ -70,6 +70,13 @@ class Observer {
   static double seconds(const builtin_interfaces::msg::Time& t) { return curvetrack::time::to_seconds(curvetrack::time::from_idl(t)); }
 
   // Waits until pred() (called under the lock) holds.
+  // The command reader is volatile: a test that checks every command waits for it to match the
+  // controller's writer before commands flow (before the sim starts).
+  bool wait_for_command_writer(std::chrono::milliseconds timeout)
+  {
+    return commands_sub_->wait_for_publishers(1, timeout);
+  }
+
   bool wait(const std::function<bool()>& pred, std::chrono::milliseconds timeout)
   {
     std::unique_lock<std::mutex> lock(mutex_);

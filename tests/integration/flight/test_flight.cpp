@@ -121,6 +121,9 @@ TEST(Flight, ShortTrainingPublishesVersionsTheControllerApplies)
   auto learner = start("curvetrack-learner", {"-p", "training:=true", "-p", "batch_size:=40", "-p", "max_iterations:=3", "-p",
                                               "episode_duration:=5.0", "-p", "tolerance:=1e-12", "-p", "seed:=3", "-p", "reset_retry:=0.2",
                                               "-p", "probe.episodes:=3", "-p", "probe.duration:=8.0", "-p", "probe.hold:=2.0"});
+  // Every version must show in the commands, the first (the probe's) included: the whole flight
+  // takes about 2 s, so the observer must have matched before the sim starts it.
+  ASSERT_TRUE(obs.wait_for_command_writer(30s)) << ctrl->describe();
   auto sim = kinematic_sim(0.0);
   const auto rc = learner->wait_for_exit(60s);
   ASSERT_TRUE(rc.has_value()) << learner->describe() << ctrl->describe() << sim->describe();
@@ -142,7 +145,9 @@ TEST(Flight, ShortTrainingPublishesVersionsTheControllerApplies)
       last = c.policy_version;
       seen.insert(c.policy_version);
     }
-    EXPECT_TRUE(seen.count(1) && seen.count(2) && seen.count(3) && seen.count(4));
+    std::string versions;
+    for (std::uint32_t v : seen) versions += " " + std::to_string(v);
+    EXPECT_TRUE(seen.count(1) && seen.count(2) && seen.count(3) && seen.count(4)) << "versions flown:" << versions;
     std::set<std::uint32_t> episodes;
     for (const auto& c : obs.commands_) episodes.insert(c.episode);
     EXPECT_GE(episodes.size(), 2u) << learner->output() << ctrl->output() << sim->output() << sim->errors();  // the learner reset the vehicle
