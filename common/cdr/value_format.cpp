@@ -1,5 +1,6 @@
 #include "cdr/value_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,11 +12,22 @@ std::string format_real(double d)
   if (std::isnan(d)) return "nan";
   if (std::isinf(d)) return d > 0 ? "inf" : "-inf";
   char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, d);
+  int digits = 1;
+  for (; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, d);
     if (std::strtod(buf, nullptr) == d) break;
   }
+  // %g writes 10 with one significant digit as "1e+01": for everyday magnitudes write the same
+  // digits positionally ("10", "20", "1500") and keep the exponent for the very large and small.
   std::string out = buf;
+  const double magnitude = std::abs(d);
+  if (out.find('e') != std::string::npos && magnitude >= 1e-4 && magnitude < 1e15) {
+    const int exponent = static_cast<int>(std::floor(std::log10(magnitude)));
+    const int decimals = std::max(0, std::min(17, digits - 1 - exponent));
+    char fixed[64];
+    std::snprintf(fixed, sizeof fixed, "%.*f", decimals, d);
+    if (std::strtod(fixed, nullptr) == d) out = fixed;
+  }
   // Keep it recognisably a real number: "1" -> "1.0" (and "1e+20" stays as it is).
   if (out.find_first_of(".en") == std::string::npos) out += ".0";
   return out;

@@ -255,7 +255,10 @@ void apply_override(const std::string& assignment, ParameterSet& params)
   }
   if (value.IsMap()) throw InputError(kCommandLine, key, 0, where + "a map is not a value (use -p " + key + ".NAME:=VALUE)");
   try {
-    params.set(key, to_value(value, *spec, kCommandLine, 0), Origin{kCommandLine, 0});
+    // "-p policy_file:=" is the empty string, as in ROS 2 (YAML reads nothing as null).
+    const bool empty_string = text.empty() && spec->type() == ParamType::String;
+    params.set(key, empty_string ? Value(std::string()) : to_value(value, *spec, kCommandLine, 0),
+               Origin{kCommandLine, 0});
   } catch (const InputError& e) {
     throw InputError(kCommandLine, key, 0, where + e.detail());
   }

@@ -17,6 +17,19 @@ double abs_curvature(const CubicBSpline::SpanPolynomial& c, double t)
   return std::abs(dx * ddy - dy * ddx) / (v2 * std::sqrt(v2));
 }
 
+// A value as a person writes it: 19, 0.6, 15.25 (at most 4 decimals, trailing zeros dropped).
+std::string plain(double v)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(4) << v;
+  std::string text = out.str();
+  if (text.find('.') != std::string::npos) {
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+  }
+  return text;
+}
+
 }  // namespace
 
 CurvatureExtreme max_abs_curvature(const Path& path)
@@ -73,16 +86,17 @@ Feasibility check_feasibility(const Path& path, double v_d, const InputBox& box)
   result.speed_margin_high = box.v_max - v_d;
   if (!(v_d > box.v_min)) {
     result.violation = Feasibility::Violation::kSpeedTooLow;
-    why << "path infeasible: v_d = " << v_d << " m/s is not above v_min = " << box.v_min << " m/s";
+    why << "path infeasible: v_d = " << plain(v_d) << " m/s is not above v_min = " << plain(box.v_min) << " m/s";
   } else if (!(v_d < box.v_max)) {
     result.violation = Feasibility::Violation::kSpeedTooHigh;
-    why << "path infeasible: v_d = " << v_d << " m/s is not below v_max = " << box.v_max << " m/s";
+    why << "path infeasible: v_d = " << plain(v_d) << " m/s is not below v_max = " << plain(box.v_max) << " m/s";
   } else if (!(result.max_turn_rate < box.w_max)) {
     result.violation = Feasibility::Violation::kTurnRate;
-    why << std::fixed << std::setprecision(1) << "path infeasible at s = " << extreme.s << " m: |v_d kappa| = "
-        << std::setprecision(3) << result.max_turn_rate << " rad/s exceeds w_max = " << std::defaultfloat
-        << box.w_max << " rad/s (v_d = " << v_d << " m/s, turn radius " << std::setprecision(1) << 1.0 / std::abs(extreme.kappa)
-        << " m)";
+    // Fixed decimals throughout: a default-float precision of 1 printed a 54.7 m radius as "5e+01 m".
+    why << std::fixed << std::setprecision(1) << "path infeasible at s = " << extreme.s
+        << " m: |v_d kappa| = " << std::setprecision(3) << result.max_turn_rate
+        << " rad/s exceeds w_max = " << plain(box.w_max) << " rad/s (v_d = " << plain(v_d) << " m/s, turn radius "
+        << std::setprecision(1) << 1.0 / std::abs(extreme.kappa) << " m)";
   } else {
     result.feasible = true;
     result.violation = Feasibility::Violation::kNone;

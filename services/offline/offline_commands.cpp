@@ -61,6 +61,7 @@ struct ChosenController {
   control::CostWeights cost;
   std::string description;
   double policy_v_d = 0.0;  // > 0 when a policy file gave one
+  std::string box_source;   // where the box came from, for the output
 };
 
 ChosenController choose_controller(const Options& o, const std::string& default_kind)
@@ -92,11 +93,13 @@ ChosenController choose_controller(const Options& o, const std::string& default_
       policy.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
       c.description = "irl (basis " + basis + ", weights " + join(policy.weights) + ")";
     }
+    c.box_source = o.has("box") ? "--box" : has_policy ? "the policy file" : "the default, Table 1";
     policy.box = box_option(o, policy.box);
     c.cost = policy.cost;
     c.controller = std::make_unique<control::IrlController>(policy);
   } else if (kind == "plos" || kind == "nlgl" || kind == "bs") {
     if (has_policy || has_weights || o.has("basis") || o.has("basis-params")) throw UsageError("--policy/--weights/--basis only go with --controller irl");
+    c.box_source = o.has("box") ? "--box" : "the default, Table 1";
     c.controller = control::make_baseline(kind, box_option(o, InputBox{}));
     c.description = kind + " (default gains)";
   } else {
@@ -166,10 +169,79 @@ std::string usage()
          "        [--weights w1,...,wn [--basis NAME] [--basis-params p1,...] | --policy FILE]\n"
          "        [--e0 XE,YE,PSIE] [--s0 S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--duration T] --out run.csv\n"
          "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
-         "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... [--basis NAME]]\n"
+         "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... "
+         "[--basis NAME]]\n"
          "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT]\n"
+         "  curvetrack-offline COMMAND --help      the command's options in full\n"
          "  (--weights without --basis means paper9; --vd defaults to the policy's, else the path file's v_d;\n"
-         "   --box defaults to the policy's, else Table 1: 14,24,0.6)\n";
+         "   --box defaults to the policy's, else Table 1: 14,24,0.6; file formats: docs/formats.md)\n";
+}
+
+namespace {
+
+const char* const kControllerOptions =
+    "  --controller KIND        irl (a critic policy), plos, nlgl or bs (baselines, default gains)\n"
+    "  --policy FILE            irl: a policy file (curvetrack-offline train, the learner's output_policy)\n"
+    "  --weights w1,...,wn      irl: critic weights instead of --policy\n"
+    "  --basis NAME             with --weights: paper9 (default), trig9, ...\n"
+    "  --basis-params p1,...    parameters of that basis (trig9: L [m])\n"
+    "  --vd V                   VTP speed [m/s]; default: the policy file's v_d, else the path file's\n"
+    "  --box VMIN,VMAX,WMAX     input box [m/s, m/s, rad/s]; default: the policy file's, else 14,24,0.6 (Table 1)\n"
+    "  --dt DT                  control period [s] (default 0.02)\n";
+
+}  // namespace
+
+std::string command_help(const std::string& command)
+{
+  if (command == "episode")
+    return std::string(
+               "usage: curvetrack-offline episode --path FILE --controller KIND [options] --out run.csv\n\n"
+               "One closed-loop episode on the kinematic model (46), one CSV row per control step:\n"
+               "  ") +
+           kCsvHeader +
+           "\n\noptions:\n"
+           "  --path FILE              path file (docs/formats.md)\n" +
+           kControllerOptions +
+           "  --e0 XE,YE,PSIE          initial Frenet error [m, m, rad] (default 0,0,0)\n"
+           "  --s0 S                   initial VTP arc length [m] (default 0)\n"
+           "  --duration T             [s] (default 60)\n"
+           "  --out FILE               the CSV written\n";
+  if (command == "train")
+    return "usage: curvetrack-offline train --config FILE [--out POLICY.yaml]\n\n"
+           "IRL policy iteration on the kinematic model, as configured by FILE; writes the policy file.\n\n"
+           "options:\n"
+           "  --config FILE            training configuration (YAML, keys below; relative files: relative to it)\n"
+           "  --out FILE               where the policy goes (default: the config's `output`); give one outside\n"
+           "                           deploy/ to keep the shipped policies (deploy/policies/) unchanged\n\n"
+           "configuration keys (docs/formats.md; unknown keys are refused):\n"
+           "  path                     path file (required)\n"
+           "  output                   policy file written (default: none unless --out)\n"
+           "  basis, basis_params      critic basis (required): paper9, trig9 [L m], ...\n"
+           "  initial                  lqr, or a list of initial weights W(0)\n"
+           "  rule                     least_squares | gradient (alpha, passes)\n"
+           "  max_condition, ridge     least squares: refuse an ill-conditioned batch; proximal pull\n"
+           "  batch_size, interval     samples N per evaluation; IRL interval T [s]\n"
+           "  sample_spacing, dt       time between sample starts [s]; control period [s]\n"
+           "  episode_duration         [s]; cut_radius [m]: episodes are cut beyond |x_e| or |y_e|\n"
+           "  starts                   {x_e, y_e, psi_e}: random initial errors within +-these\n"
+           "  fixed_starts             the same starts for every evaluation (true/false)\n"
+           "  max_iterations, tolerance, relative_tolerance, max_refused, seed\n"
+           "  v_d                      VTP speed [m/s] (default: the path file's)\n"
+           "  box                      {v_min, v_max, w_max} input box\n"
+           "  Q, R                     cost weights (3x3, 2x2)\n"
+           "  probe_starts             admissibility probe of W(0) from this many starts (0: none)\n";
+  if (command == "evaluate")
+    return std::string(
+               "usage: curvetrack-offline evaluate --path FILE [--controller KIND] [options]\n\n"
+               "Flies the controller from --starts random initial errors (|x_e|, |y_e| <= 50 m, |psi_e| <= pi)\n"
+               "on the kinematic model and prints how many converge (|y_e| < 2 m held), the cost J and the\n"
+               "commands outside the box; the first output lines say which v_d and box were flown and why.\n\n"
+               "options:\n"
+               "  --path FILE              path file (docs/formats.md)\n") +
+           kControllerOptions +
+           "  --starts N               number of random starts (default 200)\n"
+           "  --seed S                 seed of the starts (default 1)\n";
+  return "";
 }
 
 int run_episode(const Options& o, std::ostream& out)
@@ -227,13 +299,18 @@ int run_evaluate(const Options& o, std::ostream& out)
   const learning::EpisodeRunner runner(pf.path);
   const learning::TrackingSummary s = learning::evaluate_tracking(runner, *c.controller, learning::random_starts(pf.path, ts), ts);
   const learning::StartOutcome& worst = s.outcomes[s.worst_index];
+  const InputBox& box = c.controller->box();
+  const std::string v_d_source = o.has("vd") ? "--vd" : c.policy_v_d > 0 ? "the policy file" : "the path file";
   out << std::setprecision(6) << "controller: " << c.description << "\n"
-      << "path: " << o.text("path") << "  v_d: " << ts.v_d << "  starts: " << ts.starts << "  seed: " << ts.seed << "\n"
-      << "converged: " << s.fraction_converged << " (" << s.converged << "/" << ts.starts << ", |y_e| < " << ts.y_tolerance
-      << " m from some t <= " << ts.converge_within << " s until " << ts.converge_within + ts.hold << " s)\n"
+      << "path: " << o.text("path") << "  starts: " << ts.starts << "  seed: " << ts.seed << "\n"
+      << "v_d: " << ts.v_d << " m/s (from " << v_d_source << ")  box: " << box.v_min << " <= u_v <= " << box.v_max
+      << " m/s, |u_w| <= " << box.w_max << " rad/s (from " << c.box_source << ")\n"
+      << "converged: " << s.fraction_converged << " (" << s.converged << "/" << ts.starts << ", |y_e| < "
+      << ts.y_tolerance << " m from some t <= " << ts.converge_within << " s until " << ts.converge_within + ts.hold
+      << " s)\n"
       << "bounded: " << s.fraction_bounded << " (max(|x_e|, |y_e|) <= " << ts.bounded_radius << " m throughout)\n"
-      << "mean J: " << s.mean_cost << "  worst J: " << worst.cost << " (start " << s.worst_index << ": e0 = " << join(worst.start.e0)
-      << ", s0 = " << worst.start.s0 << ")\n"
+      << "mean J: " << s.mean_cost << "  worst J: " << worst.cost << " (start " << s.worst_index
+      << ": e0 = " << join(worst.start.e0) << ", s0 = " << worst.start.s0 << ")\n"
       << "mean time to converge: " << s.mean_converge_time << " s  commands outside box: " << s.outside_box << "\n";
   return 0;
 }
@@ -256,7 +333,9 @@ int run_train(const Options& o, std::ostream& out)
       << "k=0 W=" << join(W0) << " (" << (cfg.initial_lqr ? "LQR" : "given") << ")\n";
   if (cfg.probe_starts > 0) {
     const learning::TrackingSummary probe = pi.probe(W0, cfg.probe_starts, cfg.settings.seed + 1000003);
-    out << "admissibility probe of W(0): " << probe.fraction_converged << " of " << cfg.probe_starts << " starts converge, " << probe.fraction_bounded << " stay within 300 m, mean J " << probe.mean_cost << "\n";
+    out << "admissibility probe of W(0): " << probe.converged << " of " << cfg.probe_starts << " starts converge, "
+        << probe.bounded << " of " << cfg.probe_starts << " stay within " << learning::TrackingSettings{}.bounded_radius
+        << " m, mean J " << probe.mean_cost << "\n";
   }
   const learning::TrainingResult result = pi.run(W0, [&](const learning::IterationRecord& r) {
     out << "k=" << r.k << " W=" << join(r.weights) << " |dW|=" << r.delta << " |dW|/|W|=" << r.relative_delta << " samples=" << r.samples << " cond=" << r.condition
@@ -285,12 +364,23 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
   std::vector<std::string> args(argv + 1, argv + argc);
   service::Logger log("curvetrack-offline", out, err);  // the one logger's format, on these streams
   try {
+    if (args.size() == 2 && args[0] == "help" && !command_help(args[1]).empty()) {
+      out << command_help(args[1]);
+      return 0;
+    }
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
       (args.empty() ? err : out) << usage();
       return args.empty() ? service::kExitBadInput : service::kExitSuccess;
     }
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command_help(command).empty())
+      throw UsageError("unknown command '" + command + "' (expected episode, train or evaluate)");
+    for (const std::string& a : rest)
+      if (a == "--help" || a == "-h") {
+        out << command_help(command);
+        return 0;
+      }
     if (command == "episode")
       return run_episode(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "e0", "s0", "vd", "box", "dt", "duration", "out"}), out);
     if (command == "train") return run_train(Options(rest, {"config", "out"}), out);

@@ -41,5 +41,7 @@ int run_train(const Options& options, std::ostream& out);
 int run_evaluate(const Options& options, std::ostream& out);
 
 std::string usage();
+// The full help of one command (its options; train: the configuration keys); "" for an unknown one.
+std::string command_help(const std::string& command);
 
 }  // namespace curvetrack::offline

@@ -167,6 +167,14 @@ TEST(Cdr, YamlAndCsvPrintFieldsByName)
   EXPECT_EQ(csv_row(v), "it's,true,1.5,-2.0,0.1,3.0");
   EXPECT_EQ(format_real(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(format_real(1e20), "1e+20");
+  // Everyday values positionally: %g's shortest form of 10 is "1e+01" (what `topic echo` printed
+  // for a box's v_min), of 20 "2e+01".
+  EXPECT_EQ(format_real(10.0), "10.0");
+  EXPECT_EQ(format_real(20.0), "20.0");
+  EXPECT_EQ(format_real(-300.0), "-300.0");
+  EXPECT_EQ(format_real(1500.0), "1500.0");
+  EXPECT_EQ(format_real(0.6), "0.6");
+  EXPECT_EQ(format_real(2.5e-5), "2.5e-05");
 }
 
 }  // namespace

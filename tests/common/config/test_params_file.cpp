@@ -294,6 +294,27 @@ TEST(ParamsFile, PathsAreRelativeToTheFileThatSetThem)
   EXPECT_EQ(p.get_path("log_file"), "default.log");
   apply_override("policy_file:=b.yaml", p);
   EXPECT_EQ(p.get_path("policy_file"), "b.yaml");
+  // An empty value is the empty string (how a launch file or ROS 2 user writes "no policy").
+  apply_override("policy_file:=", p);
+  EXPECT_EQ(p.get_path("policy_file"), "");
+  apply_override("log_file:=\"\"", p);
+  EXPECT_EQ(p.get_string("log_file"), "");
+}
+
+TEST(ParamsFile, AnEmptyOverrideOfANonStringIsStillAnError)
+{
+  Schema s("svc");
+  s.add_double("rate", 50.0, "Hz", "rate");
+  s.add_string("kind", "irl", "law").one_of({"irl", "bs"});
+  ParameterSet p(s);
+  for (const char* bad : {"rate:=", "kind:="}) {
+    try {
+      apply_override(bad, p);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("-p '") + bad + "'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ParamsFile, ExplicitTagsAndOddDocumentsNeverCrash)

@@ -110,6 +110,52 @@ TEST(OfflineEvaluate, ReportsFractionMeanAndWorstCost)
   EXPECT_NE(r.out.find("worst J:"), std::string::npos);
 }
 
+TEST(OfflineEvaluate, SaysWhichVdAndBoxItFliesAndWhereTheyCameFrom)
+{
+  const std::string hil = kSource + "/deploy/paths/hil.yaml";
+  const CliRun from_policy =
+      run({"evaluate", "--path", hil, "--policy", kSource + "/deploy/policies/default.yaml", "--starts", "2"});
+  ASSERT_EQ(from_policy.code, 0) << from_policy.err;
+  EXPECT_NE(
+      from_policy.out.find(
+          "v_d: 19 m/s (from the policy file)  box: 14 <= u_v <= 24 m/s, |u_w| <= 0.6 rad/s (from the policy file)"),
+      std::string::npos)
+      << from_policy.out;
+  const CliRun given =
+      run({"evaluate", "--path", hil, "--controller", "bs", "--vd", "15", "--box", "10,18,0.6", "--starts", "2"});
+  ASSERT_EQ(given.code, 0) << given.err;
+  EXPECT_NE(given.out.find("v_d: 15 m/s (from --vd)  box: 10 <= u_v <= 18 m/s, |u_w| <= 0.6 rad/s (from --box)"),
+            std::string::npos)
+      << given.out;
+  const CliRun file = run({"evaluate", "--path", hil, "--controller", "plos", "--starts", "2"});
+  ASSERT_EQ(file.code, 0) << file.err;
+  EXPECT_NE(
+      file.out.find(
+          "v_d: 15 m/s (from the path file)  box: 14 <= u_v <= 24 m/s, |u_w| <= 0.6 rad/s (from the default, Table 1)"),
+      std::string::npos)
+      << file.out;
+}
+
+TEST(OfflineCli, EveryCommandHasHelp)
+{
+  for (const std::string command : {"episode", "train", "evaluate"}) {
+    for (const std::string flag : {"--help", "-h"}) {
+      const CliRun r = run({command, flag});
+      EXPECT_EQ(r.code, 0) << command << " " << flag << ": " << r.err;
+      EXPECT_EQ(r.out.rfind("usage: curvetrack-offline " + command, 0), 0u) << r.out;
+    }
+    const CliRun also = run({"help", command});
+    EXPECT_EQ(also.code, 0) << also.err;
+  }
+  // --help wins over the other options, even bad ones.
+  EXPECT_EQ(run({"evaluate", "--path", "/nonexistent.yaml", "--help"}).code, 0);
+  // train lists the configuration keys.
+  const std::string train = run({"train", "--help"}).out;
+  for (const char* key :
+       {"path", "basis_params", "batch_size", "fixed_starts", "probe_starts", "relative_tolerance", "Q, R"})
+    EXPECT_NE(train.find(key), std::string::npos) << key;
+}
+
 TEST(OfflineTrain, WritesAPolicyTheLoaderAccepts)
 {
   const std::string cfg = temp("train.yaml"), policy = temp("policy.yaml");
@@ -121,7 +167,10 @@ TEST(OfflineTrain, WritesAPolicyTheLoaderAccepts)
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("k=1 W=["), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cond="), std::string::npos);
-  EXPECT_NE(r.out.find("admissibility probe"), std::string::npos);
+  // Counts, not fractions ("1 of 3 starts converge" said all three converged).
+  EXPECT_NE(r.out.find("admissibility probe of W(0): 3 of 3 starts converge, 3 of 3 stay within 300 m"),
+            std::string::npos)
+      << r.out;
   const learning::PolicyFile p = learning::load_policy_file(policy);
   EXPECT_EQ(p.policy.basis->name(), "trig9");
   EXPECT_EQ(p.policy.weights.size(), 9);
