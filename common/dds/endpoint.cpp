@@ -53,10 +53,22 @@ bool WriterEndpoint::write_untyped(void* data)
 {
   const bool ok = writer_->write(data);
   if (ok) published_.fetch_add(1);
+  else
+    failed_.fetch_add(1);
   return ok;
 }
 
+bool detail::wait_for_acknowledgments(fdds::DataWriter* writer, std::chrono::milliseconds timeout)
+{
+  const eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),
+                                         static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
+  return writer->wait_for_acknowledgments(t) == ReturnCode_t::RETCODE_OK;
+}
 
+bool WriterEndpoint::wait_for_acknowledgments(std::chrono::milliseconds timeout) const
+{
+  return detail::wait_for_acknowledgments(writer_, timeout);
+}
 
 bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
 {
@@ -153,7 +165,16 @@ WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> node, std::string topic
 
 WriterEndpoint::~WriterEndpoint()
 {
-  if (writer_) node_->publisher()->delete_datawriter(writer_);
+  if (!writer_) return;
+  // Fast DDS 2.9.1 deletes a writer's history without its lock (RTPSWriter::deinit) while the
+  // periodic heartbeat, armed as long as a reliable reader has not acknowledged everything,
+  // walks that history: a heartbeat at that moment looped forever in
+  // StatefulWriter::add_gaps_for_holes_in_history_ (a sim that never exited; gdb). Once every
+  // sample is acknowledged the heartbeat leaves the history alone. Bounded: a dead reader is
+  // waited for 0.2 s at most.
+  if (qos_.reliability == QosPreset::Reliability::kReliable)
+    detail::wait_for_acknowledgments(writer_, std::chrono::milliseconds(200));
+  node_->publisher()->delete_datawriter(writer_);
 }
 
 class ReaderEndpoint::Listener : public detail::StatusReaderListener {

@@ -26,6 +26,11 @@ namespace curvetrack::dds {
 
 class NodeCore;
 
+namespace detail {
+// DataWriter::wait_for_acknowledgments with a chrono timeout (typed and raw writers).
+bool wait_for_acknowledgments(eprosima::fastdds::dds::DataWriter* writer, std::chrono::milliseconds timeout);
+}  // namespace detail
+
 // What a typed endpoint tells its untyped base about the message type.
 struct TypeInfo {
   std::string type_name;                                     // e.g. "curvetrack_msgs::msg::Path"
@@ -91,6 +96,11 @@ class WriterEndpoint : public EndpointBase {
     return status_->wait_for_matched(n, timeout);
   }
   uint64_t published_count() const { return published_.load(); }
+  // Writes the middleware refused (a full keep_all history, out of resources).
+  uint64_t failed_count() const { return failed_.load(); }
+  // Blocks until every reliable reader acknowledged every sample written, or the timeout passes
+  // (false). Never call it from a receive thread: it waits for what that thread delivers.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) const;
 
  protected:
   // Creates the DDS writer (throws std::runtime_error if Fast DDS refuses).
@@ -102,6 +112,7 @@ class WriterEndpoint : public EndpointBase {
   std::unique_ptr<eprosima::fastdds::dds::DataWriterListener> listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<uint64_t> published_{0};
+  std::atomic<uint64_t> failed_{0};
 };
 
 class ReaderEndpoint : public EndpointBase {

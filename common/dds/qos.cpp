@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 
+#include <algorithm>
+
 namespace curvetrack::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -17,6 +19,15 @@ void apply(const QosPreset& preset, Qos& qos)
   qos.durability().kind = preset.durability == QosPreset::Durability::kTransientLocal
                               ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
                               : fdds::VOLATILE_DURABILITY_QOS;
+  if (preset.keep_all) {
+    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    qos.history().depth = preset.depth;
+    qos.resource_limits().max_samples = preset.depth;
+    qos.resource_limits().max_instances = 1;
+    qos.resource_limits().max_samples_per_instance = preset.depth;
+    qos.resource_limits().allocated_samples = std::min<int32_t>(preset.depth, 100);
+    return;
+  }
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = preset.depth;
   // Resource limits must hold the history, or Fast DDS refuses to create the endpoint.
@@ -44,6 +55,15 @@ fdds::DataWriterQos QosPreset::writer_qos() const
   reliable.disable_heartbeat_piggyback = true;
   reliable.times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
   reliable.times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 20000000);
+  // A full keep_all history fails the write at once instead of blocking (see QosPreset::keep_all),
+  // and its readers are asked for acknowledgments every 25 ms, so the history empties while the
+  // loop runs at full speed (a reader acknowledges when a heartbeat asks it to).
+  if (keep_all) {
+    // (5 ms, not 0: the same deadline bounds the transport's send, and "already passed" made
+    // Fast DDS 2.9 give up sends it would have completed.)
+    qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(0, 5000000);
+    reliable.times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 25000000);
+  }
   return qos;
 }
 
@@ -59,7 +79,7 @@ std::string QosPreset::describe() const
 {
   std::string out = reliability == Reliability::kReliable ? "reliable" : "best_effort";
   out += durability == Durability::kTransientLocal ? ", transient_local" : ", volatile";
-  out += ", keep_last " + std::to_string(depth);
+  out += (keep_all ? ", keep_all " : ", keep_last ") + std::to_string(depth);
   return out;
 }
 

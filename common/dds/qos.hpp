@@ -16,7 +16,12 @@ struct QosPreset {
 
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
-  int32_t depth = 10;  // history keep_last depth
+  int32_t depth = 10;  // history keep_last depth; with keep_all the most samples the history holds
+  // keep_all: a reliable writer never overwrites a sample a reliable reader has not acknowledged;
+  // with `depth` unacknowledged samples in its history a write fails after 5 ms (never waits
+  // longer: a write from a receive thread would wait for acknowledgments that thread itself has
+  // to deliver).
+  bool keep_all = false;
 
   // Sensor data: best effort, keep_last 5 — a lost sample is replaced by the next one.
   static QosPreset sensor() { return {Reliability::kBestEffort, Durability::kVolatile, 5}; }
@@ -37,6 +42,27 @@ struct QosPreset {
   {
     return {Reliability::kReliable, Durability::kTransientLocal, depth};
   }
+  // The lockstep loop's streams with the recorder in mind (sim/truth, sensors, state,
+  // control/command, control/tracking): as sensor_writer / reliable_durable, but keep_all up to
+  // `bound` samples, so a lagging reliable reader (a recorder) is repaired from the history
+  // instead of losing what keep_last would overwrite. The sim throttles the loop on it
+  // (docs/design/services.md, "Recording a lockstep run").
+  static QosPreset stream_writer(int32_t bound = kSimStreamBound)
+  {
+    return {Reliability::kReliable, Durability::kVolatile, bound, true};
+  }
+  static QosPreset durable_stream_writer(int32_t bound = kLoopStreamBound)
+  {
+    return {Reliability::kReliable, Durability::kTransientLocal, bound, true};
+  }
+  // The sim's bound, which paces the loop, is below the bound of the writers it paces (controller,
+  // estimator: they write from receive threads and cannot wait), so theirs is never reached while
+  // the sim waits: one step writes one sample per stream, and between acknowledgments (a keep_all
+  // writer sends a heartbeat every 25 ms) a stream collects about rate x 0.03 s samples (~300 at
+  // 10,000 steps/s). A late-joining reader of a durable stream receives its history (at most
+  // kLoopStreamBound samples; volatile readers, e.g. `curvetrack-topic hz`, none).
+  static constexpr int32_t kSimStreamBound = 1000;
+  static constexpr int32_t kLoopStreamBound = 3000;
   // IRL samples: reliable with a deep history so a slow learner loses nothing.
   static QosPreset samples() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
 
@@ -47,7 +73,7 @@ struct QosPreset {
   std::string describe() const;
   bool operator==(const QosPreset& o) const
   {
-    return reliability == o.reliability && durability == o.durability && depth == o.depth;
+    return reliability == o.reliability && durability == o.durability && depth == o.depth && keep_all == o.keep_all;
   }
 };
 

@@ -228,9 +228,7 @@ bool RawPublisher::publish(const RawMessage& message)
 
 bool RawPublisher::wait_for_acknowledgments(std::chrono::milliseconds timeout)
 {
-  const eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),
-                                         static_cast<uint32_t>((timeout.count() % 1000) * 1000000));
-  return writer_->wait_for_acknowledgments(t) == ReturnCode_t::RETCODE_OK;
+  return detail::wait_for_acknowledgments(writer_, timeout);
 }
 
 }  // namespace curvetrack::dds

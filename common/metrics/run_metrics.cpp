@@ -1,5 +1,7 @@
 #include "metrics/run_metrics.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -79,6 +81,17 @@ RunMetrics compute_run_metrics(const RunData& run, const MetricsParams& params)
   m.commands = run.commands.size();
   m.commands_outside_box = count_outside_box(run.commands, run.box);
   m.sim_clipped_commands = run.sim_clipped_commands;
+  if (!run.altitude.empty()) {
+    std::vector<double> ta, dz;
+    m.min_altitude = run.altitude.front().z;
+    for (const auto& a : run.altitude) {
+      m.min_altitude = std::min(m.min_altitude, a.z);
+      ta.push_back(a.t);
+      dz.push_back(a.z - a.z_command);
+    }
+    m.altitude_rmse = rms(ta, dz);
+  }
+  m.crash_time = run.crash_time;
   return m;
 }
 

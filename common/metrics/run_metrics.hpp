@@ -19,6 +19,9 @@
 //   commands_outside_box   commands with u_v outside [v_min, v_max] or |u_w| > w_max (boundary
 //                          values are inside), counted from the commands themselves
 //   sim_clipped_commands   what the sim counted as clipped during the run (from SimTruth)
+//   min_altitude           lowest true altitude z of the run [m] (from SimTruth; NaN without it)
+//   altitude_rmse          RMS of z - the commanded altitude over the whole run [m]
+//   crash_time             when the vehicle reached the ground (SimTruth.crashed), relative to t0
 //   convergence_time       first time (relative to t0) at which |y_e| < converge_band and stays
 //                          there for converge_hold seconds (signal_metrics.hpp); NaN if never
 #pragma once
@@ -51,12 +54,20 @@ struct CommandSample {
   double u_w = 0.0;  // [rad/s]
 };
 
+struct AltitudeSample {
+  double t = 0.0;          // [s]
+  double z = 0.0;          // true altitude [m]
+  double z_command = 0.0;  // the altitude it is flown at [m]
+};
+
 struct RunData {
   std::vector<TrackingSample> tracking;  // by time
   std::vector<CommandSample> commands;   // by time
   InputBox box;
   PathProfile path;                      // may be empty: no curvature-change metric then
   std::optional<std::uint64_t> sim_clipped_commands;  // empty: no sim truth recorded
+  std::vector<AltitudeSample> altitude;               // by time; empty: no sim truth recorded
+  std::optional<double> crash_time;                   // [s] the vehicle crashed (SimTruth.crashed)
 };
 
 struct MetricsParams {
@@ -88,7 +99,9 @@ struct RunMetrics {
   std::size_t commands_outside_box = 0;
   std::optional<std::uint64_t> sim_clipped_commands;
   double convergence_time = kNotAvailable;
-
+  double min_altitude = kNotAvailable;
+  double altitude_rmse = kNotAvailable;
+  std::optional<double> crash_time;
 };
 
 // Commands with u_v outside [v_min, v_max] or |u_w| > w_max (a NaN command counts as outside).

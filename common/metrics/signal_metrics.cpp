@@ -51,6 +51,27 @@ double rms(const std::vector<double>& t, const std::vector<double>& e, double t_
   return std::sqrt(sum / span);
 }
 
+void RunningRms::add(double t, double e)
+{
+  if (!(t >= t_from_) || (n_ > 0 && !(t > t_last_))) return;
+  if (n_ > 0)
+    sum_ += 0.5 * (e * e + e_last_ * e_last_) * (t - t_last_);
+  else
+    t_first_ = t;
+  sum_sq_ += e * e;
+  t_last_ = t;
+  e_last_ = e;
+  ++n_;
+}
+
+double RunningRms::value() const
+{
+  if (n_ == 0) return kNotAvailable;
+  const double span = t_last_ - t_first_;
+  if (!(span > 0.0)) return std::sqrt(sum_sq_ / static_cast<double>(n_));
+  return std::sqrt(sum_ / span);
+}
+
 double max_abs(const std::vector<double>& t, const std::vector<double>& e, double t_from)
 {
   check(t, e, "max_abs");

@@ -24,6 +24,22 @@ double integral(const std::vector<double>& t, const std::vector<double>& f);
 double rms(const std::vector<double>& t, const std::vector<double>& e,
            double t_from = -std::numeric_limits<double>::infinity());
 
+// rms() one sample at a time, for a service that cannot keep the record (a long run): the same
+// trapezoid on e^2, over the samples added with t >= t_from (the first one added fixes nothing).
+// A sample not later than the previous one is ignored (a repeated or late sample).
+class RunningRms {
+ public:
+  explicit RunningRms(double t_from = -std::numeric_limits<double>::infinity()) : t_from_(t_from) {}
+  void add(double t, double e);
+  double value() const;  // NaN before the first sample in the window
+  std::size_t samples() const { return n_; }
+
+ private:
+  double t_from_;
+  std::size_t n_ = 0;
+  double t_first_ = 0.0, t_last_ = 0.0, e_last_ = 0.0, sum_ = 0.0, sum_sq_ = 0.0;
+};
+
 // Largest |e| over the samples with t >= t_from (NaN when none).
 double max_abs(const std::vector<double>& t, const std::vector<double>& e,
                double t_from = -std::numeric_limits<double>::infinity());

@@ -14,9 +14,12 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
   sync_counters();
   diagnostics_.set_status(service::Level::kWarn, "waiting for mission/path");
   // Durable, like state and /clock: an answer written before the sim's reader matched on this
-  // side still arrives (discovery completes at different times on the two sides).
-  command_pub_ = node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::reliable_durable(10));
-  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>("control/tracking", dds::QosPreset::sensor_writer());
+  // side still arrives (discovery completes at different times on the two sides). keep_all: a
+  // lagging recorder is repaired from the history (QosPreset::durable_stream_writer).
+  command_pub_ =
+      node_.create_publisher<msg::ControlCommand>("control/command", dds::QosPreset::durable_stream_writer());
+  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>(
+      "control/tracking", dds::QosPreset::stream_writer(dds::QosPreset::kLoopStreamBound));
   sample_pub_ = node_.create_publisher<msg::IrlSample>("learning/samples", dds::QosPreset::samples());
   path_sub_ = node_.create_subscription<msg::Path>("mission/path", dds::QosPreset::latched(), [this](const msg::Path& m, const dds::MessageInfo&) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -66,7 +69,10 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
               " sample rejected: non-finite x, y or heading (counted as rejected_states; no command)");
     if (out) {
       publish(*out);
-      if (was_safe) {
+      // Only once safe mode has really ended: an INITIALIZING or FAILED state is answered with the
+      // safe command and keeps it (it used to print "state is back" too, then again at the next
+      // good state).
+      if (was_safe && !logic_.in_safe_mode()) {
         service::log::info() << "state is back, leaving the safe command";
         diagnostics_.set_status(service::Level::kOk, "tracking");
       }

@@ -74,7 +74,8 @@ EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
   diagnostics_ = std::make_unique<service::Diagnostics>(node_, "estimator");
   // Durable: a controller whose reader matches after a state was published (start-up) still gets
   // it: in lockstep the sim waits for the answer to exactly that state.
-  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::reliable_durable(10));
+  // keep_all: a lagging recorder is repaired from the history (QosPreset::durable_stream_writer).
+  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::durable_stream_writer());
   gnss_sub_ = node_.create_subscription<msg::Gnss>("sensors/gnss", dds::QosPreset::sensor(),
                                                    [this](const msg::Gnss& m, const dds::MessageInfo&) {
                                                      std::lock_guard<std::mutex> lock(mutex_);

@@ -16,7 +16,7 @@ int main(int argc, char** argv)
 {
   dds::Shutdown::install();
   auto [args, params] = config::parse_or_exit<mission_planner::MissionPlannerParams>(argc, argv);
-  mission_planner::MissionPlanner planner(params.box, params.v_d);
+  mission_planner::MissionPlanner planner(params.box, params.v_d, params.airframe, params.sources);
   const mission_planner::Outcome first = planner.load_file(params.path_file);
   if (!first.accepted) {
     service::log::error(first.error);

@@ -3,6 +3,18 @@
 
 namespace curvetrack::mission_planner {
 
+namespace {
+// "-p v_d:=19 (command line)", "deploy/params/planner_hil.yaml:5", "the default".
+std::string describe_origin(const config::ParameterSet& p, const std::string& key)
+{
+  const config::Origin& o = p.origin(key);
+  if (o.file.empty()) return "the default";
+  if (o.file == config::kCommandLine)
+    return "-p " + key + ":=" + config::format_value(p.value(key)) + " (command line)";
+  return o.file + (o.line > 0 ? ":" + std::to_string(o.line) : "");
+}
+}  // namespace
+
 config::Schema MissionPlannerParams::schema()
 {
   config::Schema s("planner", "Validates a mission (path file + input box) and publishes mission/path latched.");
@@ -11,6 +23,13 @@ config::Schema MissionPlannerParams::schema()
   s.add_double("box.v_min", 14.0, "m/s", "lowest airspeed command").greater_than(0.0);
   s.add_double("box.v_max", 24.0, "m/s", "highest airspeed command").greater_than(0.0);
   s.add_double("box.w_max", 0.6, "rad/s", "heading-rate command limit |u_w| <= w_max").greater_than(0.0);
+  s.add_double("fixed_wing.airspeed_min", 0.0, "m/s",
+               "the airframe's lowest holdable airspeed, as the sim's key (share deploy/params/airframe_hil.yaml); "
+               "a box below it is refused; 0 = unknown")
+      .min(0.0);
+  s.add_double("fixed_wing.airspeed_max", 0.0, "m/s",
+               "the airframe's highest holdable airspeed (as the sim's key); 0 = unknown")
+      .min(0.0);
   s.add_double("sample_spacing", 5.0, "m", "arc length between the path samples published for tools").range(0.1, 1000.0);
   return s;
 }
@@ -26,6 +45,15 @@ MissionPlannerParams MissionPlannerParams::from(const config::ParameterSet& p)
   out.box.w_max = p.get_double("box.w_max");
   if (const std::string why = out.box.validation_error(); !why.empty()) throw p.error("box.v_max", why);
   out.sample_spacing = p.get_double("sample_spacing");
+  out.airframe.airspeed_min = p.get_double("fixed_wing.airspeed_min");
+  out.airframe.airspeed_max = p.get_double("fixed_wing.airspeed_max");
+  if (out.airframe.airspeed_max > 0.0 && out.airframe.airspeed_max <= out.airframe.airspeed_min)
+    throw p.error("fixed_wing.airspeed_max", "must be above fixed_wing.airspeed_min");
+  out.sources.v_d = describe_origin(p, "v_d");
+  out.sources.box = describe_origin(p, "box.v_min");
+  if (p.origin("box.v_max").file != p.origin("box.v_min").file)
+    out.sources.box += " and " + describe_origin(p, "box.v_max");
+  out.sources.airframe = describe_origin(p, "fixed_wing.airspeed_min");
   return out;
 }
 

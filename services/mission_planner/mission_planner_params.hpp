@@ -6,6 +6,7 @@
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
 #include "core/input_box.hpp"
+#include "mission_planner/mission_planner.hpp"
 
 namespace curvetrack::mission_planner {
 
@@ -14,6 +15,8 @@ struct MissionPlannerParams {
   double v_d = 0.0;            // VTP speed; 0: the path file's v_d
   InputBox box;                // the vehicle's input constraints
   double sample_spacing = 5.0; // arc length between published samples [m]
+  AirframeLimits airframe;     // the airspeeds the vehicle can hold (unknown: no check)
+  SettingSources sources;      // where v_d, the box and the airframe limits were set
 
   static config::Schema schema();
   static MissionPlannerParams from(const config::ParameterSet& p);

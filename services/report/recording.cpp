@@ -49,8 +49,9 @@ struct TruthRaw {
   double stamp;
   double log_time;
   std::uint32_t episode;
-  double x, y;
+  double x, y, z, z_command;
   std::uint64_t clipped;
+  bool crashed;
 };
 
 // Sorts by time (stable, so equal times keep file order) and keeps the last of equal times: a
@@ -84,6 +85,27 @@ bool ends_with(const std::string& text, const std::string& tail)
 }
 
 }  // namespace
+
+TopicGaps find_gaps(const std::vector<double>& t)
+{
+  TopicGaps g;
+  g.samples = t.size();
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > t[i - 1]) dt.push_back(t[i] - t[i - 1]);
+  if (dt.empty()) return g;
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  g.step = sorted[sorted.size() / 2];
+  for (double d : dt)
+    if (is_gap(g, d)) {
+      ++g.gaps;
+      g.missing += static_cast<std::size_t>(std::llround(d / g.step)) - 1;
+    }
+  return g;
+}
+
+bool is_gap(const TopicGaps& g, double dt) { return g.step > 0.0 && dt > 1.5 * g.step; }
 
 std::string topic_in(const std::string& ns, const std::string& relative)
 {
@@ -195,7 +217,8 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
       case Kind::Truth: {
         msg::SimTruth s;
         if (!decode_cdr<msg::SimTruthPubSubType>(m.data, s)) throw bad_payload("SimTruth");
-        truth.push_back({seconds(s.header().stamp()), m.log_time * 1e-9, s.episode(), s.x(), s.y(), s.clipped_commands()});
+        truth.push_back({seconds(s.header().stamp()), m.log_time * 1e-9, s.episode(), s.x(), s.y(), s.z(),
+                         s.altitude_command(), s.clipped_commands(), s.crashed()});
         break;
       }
       case Kind::Policy: {
@@ -369,6 +392,9 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
       if (first == truth.size()) first = i;
       last = i;
       run.trajectory.push_back({truth[i].x, truth[i].y});
+      run.trajectory_t.push_back(truth[i].stamp - t0);
+      run.data.altitude.push_back({truth[i].stamp - t0, truth[i].z, truth[i].z_command});
+      if (truth[i].crashed && !run.data.crash_time) run.data.crash_time = truth[i].stamp - t0;
     }
     if (first < truth.size()) {
       // The sim's counter runs since it started: count what it added during this run.
@@ -378,12 +404,32 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
       run.trajectory_from_truth = true;
     }
   }
+  // Gaps: missing steps of the per-step topics (best effort, realtime, a late recorder).
+  auto times = [](const auto& v, auto f) {
+    std::vector<double> t;
+    for (const auto& x : v) t.push_back(f(x));
+    return t;
+  };
+  run.gaps[tracking_topic] = find_gaps(times(run.data.tracking, [](const metrics::TrackingSample& k) { return k.t; }));
+  run.gaps[command_topic] = find_gaps(times(run.commands, [](const CommandPoint& c) { return c.t; }));
+  if (!run.trajectory_t.empty()) run.gaps[truth_topic] = find_gaps(run.trajectory_t);
+  for (const auto& [topic, g] : run.gaps)
+    if (g.gaps > 0)
+      run.notes.push_back(topic + ": " + std::to_string(g.gaps) + " gaps, about " + std::to_string(g.missing) + " of " +
+                          std::to_string(g.samples + g.missing) +
+                          " samples missing (the figures break their lines there)");
+  if (run.data.crash_time) {
+    std::ostringstream note;
+    note << "the vehicle CRASHED (reached the sim's floor_altitude) at t = " << *run.data.crash_time << " s";
+    run.notes.push_back(note.str());
+  }
   if (!run.trajectory_from_truth) {
     run.notes.push_back("no " + truth_topic + " in the run: the trajectory is rebuilt from the VTP and (x_e, y_e), "
                         "and the sim's clipping count is unknown");
     for (const auto& r : tracking) {
       const double c = std::cos(r.psi_d), s = std::sin(r.psi_d);
       run.trajectory.push_back({r.x_d + c * r.sample.x_e - s * r.sample.y_e, r.y_d + s * r.sample.x_e + c * r.sample.y_e});
+      run.trajectory_t.push_back(r.stamp - t0);
     }
   }
   return run;

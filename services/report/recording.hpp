@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,19 @@ struct PolicyPoint {
   std::vector<double> weights;
 };
 
+// Missing samples of a topic that should come once per step: a gap is a stamp difference above
+// 1.5 x the median one (best-effort topics, realtime runs, a recorder that matched late).
+struct TopicGaps {
+  std::size_t samples = 0;
+  std::size_t gaps = 0;
+  std::size_t missing = 0;  // samples the gaps would have held, at the median spacing
+  double step = 0.0;        // the median stamp difference [s]
+};
+
+// TopicGaps of a time series (sorted); and whether the gap ends at sample i (t[i] - t[i-1] is one).
+TopicGaps find_gaps(const std::vector<double>& t);
+bool is_gap(const TopicGaps& g, double dt);
+
 struct RecordedRun {
   std::string file;
   std::string ns;
@@ -59,8 +73,11 @@ struct RecordedRun {
   metrics::RunData data;          // times relative to start_stamp
   std::vector<CommandPoint> commands;                 // = data.commands, kept for plotting
   std::vector<std::array<double, 2>> trajectory;     // flown x, y [m]
+  std::vector<double> trajectory_t;                  // their times (relative to start_stamp) [s]
   bool trajectory_from_truth = false;                 // else rebuilt from the VTP and x_e, y_e
   std::optional<RecordedPath> path;
+  // Gaps per topic of the reported episode (control/tracking, control/command, sim/truth).
+  std::map<std::string, TopicGaps> gaps;
   // Learning part.
   std::vector<PolicyPoint> policies;  // by version, one per version
   std::string policy_topic;

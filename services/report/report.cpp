@@ -74,6 +74,26 @@ plot::Series limit(const std::string& label, double x0, double x1, double y)
   return s;
 }
 
+// A line through (t, y), broken (a NaN point) wherever a gap of the time series lies: a figure
+// must not draw a straight line across samples that were never recorded.
+plot::Series broken_line(const std::string& label, const std::vector<double>& t, const std::vector<double>& x,
+                         const std::vector<double>& y, const std::string& color)
+{
+  const TopicGaps g = find_gaps(t);
+  std::vector<double> bx, by;
+  bx.reserve(x.size() + g.gaps);
+  by.reserve(y.size() + g.gaps);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (i > 0 && is_gap(g, t[i] - t[i - 1])) {
+      bx.push_back(NAN);
+      by.push_back(NAN);
+    }
+    bx.push_back(x[i]);
+    by.push_back(y[i]);
+  }
+  return line(label, std::move(bx), std::move(by), color);
+}
+
 double run_end_time(const std::vector<ReportRun>& runs)
 {
   double end = 0.0;
@@ -133,13 +153,23 @@ std::vector<ReportRun> make_report_runs(std::vector<RecordedRun> recordings, con
   return runs;
 }
 
+namespace {
+// The gaps of a topic of the run ("" when the topic is not in the recording).
+std::string gap_count(const ReportRun& r, const std::string& relative)
+{
+  const auto found = r.recording.gaps.find(topic_in(r.recording.ns, relative));
+  return found == r.recording.gaps.end() ? std::string() : std::to_string(found->second.gaps);
+}
+}  // namespace
+
 std::string metrics_csv(const std::vector<ReportRun>& runs)
 {
   std::ostringstream out;
   out << "label,file,controller,episode,duration_s,tracking_samples,cross_track_rmse_m,cross_track_rmse_all_m,"
          "heading_rmse_rad,heading_rmse_all_rad,along_track_rmse_m,along_track_rmse_all_m,"
          "max_abs_cross_track_near_curvature_changes_m,curvature_change_points,cost_J,control_effort,"
-         "control_effort_v,control_effort_w,commands,commands_outside_box,sim_clipped_commands,convergence_time_s\n";
+         "control_effort_v,control_effort_w,commands,commands_outside_box,sim_clipped_commands,convergence_time_s,"
+         "min_z_m,altitude_rmse_m,crashed,crash_time_s,tracking_gaps,command_gaps,truth_gaps\n";
   for (const auto& r : runs) {
     if (!has_flight(r)) continue;
     const auto& m = *r.metrics;
@@ -152,7 +182,10 @@ std::string metrics_csv(const std::vector<ReportRun>& runs)
         << csv_number(m.control_effort_v) << ',' << csv_number(m.control_effort_w) << ',' << m.commands << ','
         << m.commands_outside_box << ','
         << (m.sim_clipped_commands ? std::to_string(*m.sim_clipped_commands) : std::string()) << ','
-        << csv_number(m.convergence_time) << '\n';
+        << csv_number(m.convergence_time) << ',' << csv_number(m.min_altitude) << ',' << csv_number(m.altitude_rmse)
+        << ',' << (m.crash_time ? "true" : "false") << ',' << (m.crash_time ? csv_number(*m.crash_time) : std::string())
+        << ',' << gap_count(r, "control/tracking") << ',' << gap_count(r, "control/command") << ','
+        << gap_count(r, "sim/truth") << '\n';
   }
   return out.str();
 }
@@ -185,7 +218,7 @@ std::optional<plot::Figure> trajectory_figure(const std::vector<ReportRun>& runs
       x.push_back(p[0]);
       y.push_back(p[1]);
     }
-    ax.series.push_back(line(r.label, x, y, r.color));
+    ax.series.push_back(broken_line(r.label, r.recording.trajectory_t, x, y, r.color));
   }
   if (ax.series.empty()) return std::nullopt;
   return f;
@@ -208,8 +241,8 @@ std::optional<plot::Figure> tracking_error_figure(const std::vector<ReportRun>& 
       y.push_back(k.y_e);
       psi.push_back(k.psi_e);
     }
-    cross.series.push_back(line(r.label, t, y, r.color));
-    heading.series.push_back(line(r.label, t, psi, r.color));
+    cross.series.push_back(broken_line(r.label, t, t, y, r.color));
+    heading.series.push_back(broken_line(r.label, t, t, psi, r.color));
   }
   if (cross.series.empty()) return std::nullopt;
   const double end = run_end_time(runs);
@@ -240,8 +273,8 @@ std::optional<plot::Figure> control_input_figure(const std::vector<ReportRun>& r
       v.push_back(c.u_v);
       w.push_back(c.u_w);
     }
-    speed.series.push_back(line(r.label, t, v, r.color));
-    rate.series.push_back(line(r.label, t, w, r.color));
+    speed.series.push_back(broken_line(r.label, t, t, v, r.color));
+    rate.series.push_back(broken_line(r.label, t, t, w, r.color));
     boxes.insert({r.recording.data.box.v_min, r.recording.data.box.v_max, r.recording.data.box.w_max});
   }
   if (speed.series.empty()) return std::nullopt;
@@ -256,6 +289,44 @@ std::optional<plot::Figure> control_input_figure(const std::vector<ReportRun>& r
   }
   f.panels.push_back(std::move(speed));
   f.panels.push_back(std::move(rate));
+  return f;
+}
+
+std::optional<plot::Figure> altitude_figure(const std::vector<ReportRun>& runs)
+{
+  plot::Figure f;
+  f.title = "Altitude";
+  plot::Axes ax;
+  ax.y_label = "altitude z [m]";
+  ax.x_label = "t [s]";
+  std::set<double> commanded;
+  bool crashed = false;
+  for (const auto& r : runs) {
+    if (!has_flight(r) || r.recording.data.altitude.empty()) continue;
+    std::vector<double> t, z;
+    for (const auto& a : r.recording.data.altitude) {
+      t.push_back(a.t);
+      z.push_back(a.z);
+      commanded.insert(a.z_command);
+    }
+    std::string label = r.label;
+    if (r.recording.data.crash_time) {
+      char at[64];
+      std::snprintf(at, sizeof at, " (crashed at t = %.1f s)", *r.recording.data.crash_time);
+      label += at;
+      crashed = true;
+    }
+    ax.series.push_back(broken_line(label, t, t, z, r.color));
+  }
+  if (ax.series.empty()) return std::nullopt;
+  const double end = run_end_time(runs);
+  bool first = true;
+  for (double z : commanded) {
+    ax.series.push_back(limit(first ? "commanded altitude" : "", 0.0, end, z));
+    first = false;
+  }
+  if (crashed) ax.series.push_back(limit("ground", 0.0, end, 0.0));
+  f.panels.push_back(std::move(ax));
   return f;
 }
 
@@ -340,20 +411,24 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const ReportPara
   } else {
     char window[32];
     std::snprintf(window, sizeof window, "%g", mp.convergence_window);
-    md << "| run | controller | duration [s] | y_e RMSE, t >= " << window << " s [m] | y_e RMSE, all [m] | psi_e RMSE, t >= "
-       << window << " s [rad] | x_e RMSE, t >= " << window
+    md << "| run | controller | duration [s] | y_e RMSE, t >= " << window
+       << " s [m] | y_e RMSE, all [m] | psi_e RMSE, t >= " << window << " s [rad] | x_e RMSE, t >= " << window
        << " s [m] | max \\|y_e\\| near curvature changes [m] | cost J | control effort | commands outside box | "
-          "clipped by sim | time to converge [s] |\n";
-    md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "clipped by sim | time to converge [s] | min z [m] | z RMSE [m] | crashed |\n";
+    md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : runs) {
       if (!has_flight(r)) continue;
       const auto& m = *r.metrics;
-      md << "| " << md_text(r.label) << " | " << md_text(r.recording.controller) << " | " << cell(m.duration, 1) << " | "
-         << cell(m.cross_track_rmse) << " | " << cell(m.cross_track_rmse_all) << " | " << cell(m.heading_rmse) << " | "
-         << cell(m.along_track_rmse) << " | " << cell(m.max_cross_track_near_curvature_changes) << " | "
+      md << "| " << md_text(r.label) << " | " << md_text(r.recording.controller) << " | " << cell(m.duration, 1)
+         << " | " << cell(m.cross_track_rmse) << " | " << cell(m.cross_track_rmse_all) << " | " << cell(m.heading_rmse)
+         << " | " << cell(m.along_track_rmse) << " | " << cell(m.max_cross_track_near_curvature_changes) << " | "
          << cell(m.cost, 1) << " | " << cell(m.control_effort, 1) << " | " << m.commands_outside_box << " / "
          << m.commands << " | " << (m.sim_clipped_commands ? std::to_string(*m.sim_clipped_commands) : "—") << " | "
-         << (std::isnan(m.convergence_time) ? std::string("not converged") : cell(m.convergence_time, 2)) << " |\n";
+         << (std::isnan(m.convergence_time) ? std::string("not converged") : cell(m.convergence_time, 2)) << " | "
+         << cell(m.min_altitude, 1) << " | " << cell(m.altitude_rmse, 2) << " | "
+         << (m.crash_time ? "**yes**, at t = " + cell(*m.crash_time, 1) + " s"
+                          : std::string(r.recording.data.altitude.empty() ? "—" : "no"))
+         << " |\n";
     }
     md << "\nAll numbers, with more columns (whole-run RMS of every error, effort per input), are in "
           "[metrics.csv](metrics.csv).\n";
@@ -379,7 +454,13 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const ReportPara
         "(the boundary is inside), of all the run's commands; **clipped by sim**: the increase of SimTruth's "
         "`clipped_commands` over the run.\n"
      << "- **time to converge**: the first t at which |y_e| < " << mp.converge_band << " m and stays so for "
-     << mp.converge_hold << " s.\n";
+     << mp.converge_hold << " s.\n"
+     << "- **min z**, **z RMSE**: the lowest true altitude of `sim/truth` and the RMS of its difference from the "
+        "commanded altitude (SimTruth `altitude_command`) over the run; **crashed**: the sim flagged the vehicle as "
+        "on the ground (`floor_altitude`), after which it was no longer flown.\n"
+     << "- **gaps**: where a per-step topic (tracking, command, truth) has a stamp difference above 1.5 x its median "
+        "one, samples are missing (best-effort topics, realtime runs): counted per topic in the runs' notes and "
+        "metrics.csv, and the figures' lines break there.\n";
 
   if (!figures.empty()) {
     md << "\n## Figures\n\n";
@@ -422,6 +503,7 @@ std::vector<std::string> write_report(const std::vector<ReportRun>& runs, const 
          "Cross-track error y_e and heading error psi_e against time");
   figure(control_input_figure(runs), "control_inputs.svg",
          "Commanded airspeed u_v and heading rate u_w, with the input box (dashed)");
+  figure(altitude_figure(runs), "altitude.svg", "True altitude z against time, with the commanded altitude (dashed)");
   for (const auto& r : runs)
     figure(weight_figure(r), "weights_" + file_safe(r.label) + ".svg",
            "Critic weights against policy iteration and their change per iteration, " + r.label);

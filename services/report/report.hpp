@@ -1,6 +1,6 @@
 // The report of a set of recorded runs: a metrics table (report.md, metrics.csv) and SVG figures —
 // trajectories over the path (paper Fig. 5/6), cross-track and heading error against time
-// (Fig. 7), control inputs with the input box, and the critic weights against iteration
+// (Fig. 7), control inputs with the input box, altitude against time, and the critic weights against iteration
 // (Fig. 2b/4b). Pure functions of the runs, plus write_report() that puts them in a folder.
 #pragma once
 
@@ -39,6 +39,7 @@ std::string metrics_csv(const std::vector<ReportRun>& runs);
 std::optional<plot::Figure> trajectory_figure(const std::vector<ReportRun>& runs);
 std::optional<plot::Figure> tracking_error_figure(const std::vector<ReportRun>& runs, const metrics::MetricsParams& params);
 std::optional<plot::Figure> control_input_figure(const std::vector<ReportRun>& runs);
+std::optional<plot::Figure> altitude_figure(const std::vector<ReportRun>& runs);  // needs sim/truth
 std::optional<plot::Figure> weight_figure(const ReportRun& run);  // needs >= 2 policy versions
 
 struct FigureFile {

@@ -4,5 +4,5 @@ curvetrack_add_library(curvetrack_sim_lib
   SOURCES sim_params.cpp kinematic_vehicle.cpp sim.cpp
   DEPS curvetrack_aircraft curvetrack_model curvetrack_path curvetrack_config curvetrack_names curvetrack_core)
 target_include_directories(curvetrack_sim_lib PUBLIC ${PROJECT_SOURCE_DIR}/services)
-curvetrack_add_library(curvetrack_sim_node SOURCES sim_node.cpp DEPS curvetrack_sim_lib curvetrack_service curvetrack_dds)
+curvetrack_add_library(curvetrack_sim_node SOURCES sim_node.cpp DEPS curvetrack_sim_lib curvetrack_service curvetrack_dds curvetrack_metrics)
 curvetrack_add_executable(curvetrack-sim SOURCES main.cpp DEPS curvetrack_sim_node)

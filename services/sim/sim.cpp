@@ -1,6 +1,8 @@
 #include "sim/sim.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "aircraft/fixed_wing_vehicle.hpp"
@@ -61,6 +63,8 @@ struct Simulator::Vehicle {
   std::vector<SimCommandData> pending;
   std::optional<EpisodeStartData> initial_episode;
   VehicleCounters counters;
+  GroundState ground;
+  bool crash_pending = false;  // crashed in the last step: its truth goes out once
 
   Vehicle(const SimParams& p, std::size_t i)
       : index(i), limiter(p.box), gnss(p.gnss, mix(p.seed, i, 1)), imu(p.imu, mix(p.seed, i, 2)),
@@ -143,7 +147,15 @@ std::optional<std::size_t> Simulator::find_vehicle(const std::string& ns) const
   return std::nullopt;
 }
 
-bool Simulator::running(std::size_t i) const { return vehicles_.at(i)->running; }
+bool Simulator::running(std::size_t i) const { return vehicles_.at(i)->running && !vehicles_.at(i)->ground.crashed; }
+const GroundState& Simulator::ground(std::size_t i) const { return vehicles_.at(i)->ground; }
+
+bool Simulator::all_crashed() const
+{
+  for (const auto& v : vehicles_)
+    if (!v->ground.crashed) return false;
+  return !vehicles_.empty();
+}
 std::uint32_t Simulator::episode(std::size_t i) const { return vehicles_.at(i)->episode; }
 VehicleCounters& Simulator::counters(std::size_t i) { return vehicles_.at(i)->counters; }
 const VehicleCounters& Simulator::counters(std::size_t i) const { return vehicles_.at(i)->counters; }
@@ -227,6 +239,8 @@ void Simulator::reset_vehicle(Vehicle& v, const aircraft::Pose& pose)
   }
   v.model->set_steady_wind(v.steady_wind);
   v.model->reset(pose);
+  v.ground.crashed = false;  // a reset flies a crashed vehicle again (a new episode)
+  v.crash_pending = false;
   const double t = static_cast<double>(time_ns()) * 1e-9;
   v.gnss.reset(t);
   v.imu.reset(t);
@@ -235,6 +249,7 @@ void Simulator::reset_vehicle(Vehicle& v, const aircraft::Pose& pose)
   const aircraft::TruthState truth = v.model->truth();
   v.u_v = truth.u_v;
   v.u_w = truth.u_w;
+  v.ground.min_z = v.counters.resets == 0 && v.counters.steps == 0 ? truth.z : std::min(v.ground.min_z, truth.z);
   ++v.counters.resets;
 }
 
@@ -307,10 +322,15 @@ std::vector<VehicleOutputs> Simulator::begin_step()
     std::vector<SimCommandData> pending;
     pending.swap(v.pending);
     for (const SimCommandData& c : pending) apply(v, c, out);
-    o.running = v.running;
+    o.running = v.running && !v.ground.crashed;
     o.episode = v.episode;
     o.step = v.step;
-    if (!v.running) continue;
+    if (v.crash_pending) {  // the state it crashed in, once; then nothing until a reset
+      v.crash_pending = false;
+      o.crashed_now = true;
+      o.truth = truth(v.index);
+    }
+    if (!o.running) continue;
     o.truth = truth(v.index);
     const double t = o.truth.time;
     if (params_.publish_sensors) {
@@ -332,6 +352,16 @@ void Simulator::set_command(std::size_t i, double u_v, double u_w)
   const auto [cv, cw] = v.limiter.apply(u_v, u_w);
   v.counters.clipped_commands += v.limiter.clipped() - clipped;
   v.counters.non_finite_commands += v.limiter.non_finite() - non_finite;
+  if (!params_.airframe_holds(cv)) {
+    if (v.counters.unflyable_commands++ == 0 && first_unflyable_.empty()) {
+      std::ostringstream why;
+      why << v.name << ": commanded airspeed " << cv << " m/s at t = " << static_cast<double>(time_ns()) * 1e-9
+          << " s is outside what the airframe holds (fixed_wing.airspeed_min " << params_.airspeed_min
+          << " to airspeed_max " << params_.airspeed_max << " m/s): its autopilot flies "
+          << std::clamp(cv, params_.airspeed_min, params_.airspeed_max) << " m/s instead";
+      first_unflyable_ = why.str();
+    }
+  }
   v.u_v = cv;
   v.u_w = cw;
 }
@@ -340,10 +370,21 @@ void Simulator::end_step()
 {
   for (auto& vp : vehicles_) {
     Vehicle& v = *vp;
-    if (!v.running) continue;
+    if (!v.running || v.ground.crashed) continue;
     v.model->step(v.u_v, v.u_w, params_.dt);
     ++v.step;
     ++v.counters.steps;
+    const aircraft::TruthState t = v.model->truth();
+    v.ground.min_z = std::min(v.ground.min_z, t.z);
+    if (t.z <= params_.floor_altitude || !std::isfinite(t.z)) {
+      v.ground.crashed = true;
+      v.ground.crash_time = static_cast<double>(time_ns() + dt_ns_) * 1e-9;
+      v.ground.crash_x = t.x;
+      v.ground.crash_y = t.y;
+      v.ground.crash_z = t.z;
+      v.crash_pending = true;
+      ++v.counters.crashes;
+    }
   }
   ++k_;
 }

@@ -50,7 +50,9 @@ struct EpisodeStartData {
 
 struct VehicleOutputs {
   std::size_t vehicle = 0;
-  bool running = true;  // false while paused: nothing else below is meaningful, nothing is published
+  bool running = true;  // false while paused or crashed: not stepped, no command awaited
+  // The vehicle reached the floor in the last step: `truth` (crashed = true) is published once.
+  bool crashed_now = false;
   std::optional<EpisodeStartData> episode_start;  // a reset took effect at this boundary
   std::vector<aircraft::GnssSample> gnss;         // released by t_k (stamp + latency <= t_k)
   std::vector<aircraft::ImuSample> imu;
@@ -66,8 +68,18 @@ struct VehicleCounters {
   std::uint64_t clipped_commands = 0;      // outside the actuator box (clipped, then flown)
   std::uint64_t non_finite_commands = 0;   // replaced by the last valid one
   std::uint64_t rejected_sim_commands = 0;
+  std::uint64_t unflyable_commands = 0;    // inside the box but outside what the airframe can hold
+  std::uint64_t crashes = 0;               // times the vehicle reached floor_altitude
   std::uint64_t lockstep_timeouts = 0;     // bumped by the node
   std::uint64_t ignored_commands = 0;      // other stamp/episode (node)
+};
+
+// Where a vehicle is with respect to the ground.
+struct GroundState {
+  bool crashed = false;     // reached floor_altitude; stays until a reset
+  double crash_time = 0.0;  // sim time of the crash [s]
+  double crash_x = 0.0, crash_y = 0.0, crash_z = 0.0;
+  double min_z = 0.0;  // lowest altitude of the run [m] (since start, over every episode)
 };
 
 class Simulator {
@@ -96,8 +108,14 @@ class Simulator {
   bool running(std::size_t vehicle) const;
   std::uint32_t episode(std::size_t vehicle) const;
   aircraft::TruthState truth(std::size_t vehicle) const;
+  const GroundState& ground(std::size_t vehicle) const;
+  // The altitude the vehicle holds (every reset starts level at params().altitude).
+  double altitude_command() const { return params_.altitude; }
+  bool all_crashed() const;
   VehicleCounters& counters(std::size_t vehicle);
   const VehicleCounters& counters(std::size_t vehicle) const;
+  // The first unflyable command's text ("" until one), for the node's log.
+  const std::string& first_unflyable() const { return first_unflyable_; }
   // Rejections by reason ("non-finite field", "unknown vehicle", ...), over all vehicles.
   const std::map<std::string, std::uint64_t>& rejections() const { return rejections_; }
 
@@ -113,6 +131,7 @@ class Simulator {
   std::uint64_t k_ = 0;
   std::vector<std::unique_ptr<Vehicle>> vehicles_;
   std::map<std::string, std::uint64_t> rejections_;
+  std::string first_unflyable_;
 };
 
 }  // namespace curvetrack::sim

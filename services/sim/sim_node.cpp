@@ -8,8 +8,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "dds/graph.hpp"
 #include "dds/shutdown.hpp"
 #include "dds/time_msg.hpp"
+#include "metrics/signal_metrics.hpp"
 #include "service/log.hpp"
 
 namespace curvetrack::sim {
@@ -50,7 +52,8 @@ SimCommandData from_msg(const msg::SimCommand& m)
   return c;
 }
 
-msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step, std::uint32_t episode)
+msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step, std::uint32_t episode,
+                        double altitude_command, bool crashed)
 {
   msg::SimTruth m;
   stamp(m, stamp_ns, "enu");
@@ -72,6 +75,8 @@ msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, st
   m.u_v(t.u_v);
   m.u_w(t.u_w);
   m.clipped_commands(t.clipped_commands);
+  m.altitude_command(altitude_command);
+  m.crashed(crashed);
   return m;
 }
 
@@ -159,7 +164,12 @@ struct SimNode::VehicleIo {
   std::unique_ptr<dds::Subscription<msg::ControlCommand>> command_sub;
   std::unique_ptr<dds::Subscription<msg::SimCommand>> sim_command_sub;
   std::unique_ptr<dds::Subscription<msg::Path>> path_sub;
+  std::unique_ptr<dds::Subscription<msg::TrackingStatus>> tracking_sub;
   std::string ns;  // "" for the root namespace; topic names for logs (set before any callback)
+  // The controller's tracking error, for the flight summary (tracking_mutex).
+  mutable std::mutex tracking_mutex;
+  metrics::RunningRms y_e_all;
+  std::optional<metrics::RunningRms> y_e_late;  // from the first sample + kSummaryWindow on
   // Command slot (command_mutex_).
   std::uint32_t episode = 0;
   bool awaited = false;  // lockstep: this step waits for a command from this vehicle
@@ -188,14 +198,16 @@ SimNode::SimNode(dds::Node& node, SimParams params)
     auto io = std::make_unique<VehicleIo>();
     const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
     io->ns = ns;
+    // keep_all streams: a recorder that lags is repaired, never overwritten (deliver()).
     if (params_.publish_sensors) {
-      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::sensor_writer());
-      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::sensor_writer());
-      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::sensor_writer());
+      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::stream_writer());
+      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::stream_writer());
+      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::stream_writer());
     }
-    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::sensor_writer());
-    if (params_.publish_state)
-      io->state = node_.create_publisher<msg::VehicleState>(ns + "/state", dds::QosPreset::reliable_durable(10));  // as the estimator
+    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::stream_writer());
+    if (params_.publish_state)  // as the estimator's, with the sim's (pacing) bound
+      io->state = node_.create_publisher<msg::VehicleState>(
+          ns + "/state", dds::QosPreset::durable_stream_writer(dds::QosPreset::kSimStreamBound));
     io->episode_pub = node_.create_publisher<msg::EpisodeStart>(ns + "/sim/episode", dds::QosPreset::latched());
     io_.push_back(std::move(io));
   }
@@ -213,7 +225,18 @@ SimNode::SimNode(dds::Node& node, SimParams params)
     io.path_sub = node_.create_subscription<msg::Path>(
         ns + "/mission/path", dds::QosPreset::latched(),
         [this, i](const msg::Path& m, const dds::MessageInfo&) { on_path(i, m); });
+    // Best effort: the summary must never pace the loop (a lost sample only narrows the RMS).
+    io.tracking_sub = node_.create_subscription<msg::TrackingStatus>(
+        ns + "/control/tracking", dds::QosPreset::sensor(),
+        [this, i](const msg::TrackingStatus& m, const dds::MessageInfo&) { on_tracking(i, m); });
   }
+  if (params_.model == VehicleModel::kFixedWing &&
+      (!params_.airframe_holds(params_.box.v_min) || !params_.airframe_holds(params_.box.v_max)))
+    service::log::warn() << "the box " << params_.box.v_min << " <= u_v <= " << params_.box.v_max
+                         << " m/s asks for airspeeds the airframe cannot hold (fixed_wing.airspeed_min "
+                         << params_.airspeed_min << ", airspeed_max " << params_.airspeed_max
+                         << " m/s): its autopilot flies such commands at the limit "
+                         << "(counted as unflyable_commands); a lighter airframe: deploy/params/airframe_hil.yaml";
 }
 
 SimNode::~SimNode()
@@ -222,6 +245,7 @@ SimNode::~SimNode()
     io->command_sub.reset();
     io->sim_command_sub.reset();
     io->path_sub.reset();
+    io->tracking_sub.reset();
   }
 }
 
@@ -240,6 +264,10 @@ void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
       io.u_v = m.u_v();
       io.u_w = m.u_w();
       if (--awaiting_ > 0) return;
+      if (delivering_) {  // the step's outputs are still going out: the main thread advances it
+        command_cv_.notify_all();
+        return;
+      }
       // The step's last command: advance here, in the DDS receive thread.
       const auto commands = claim_step();
       lock.unlock();
@@ -287,6 +315,57 @@ void SimNode::on_path(std::size_t i, const msg::Path& m)
   }
 }
 
+namespace {
+constexpr double kSummaryWindow = 20.0;  // [s] the report's convergence window
+}
+
+void SimNode::on_tracking(std::size_t i, const msg::TrackingStatus& m)
+{
+  const double t = static_cast<double>(dds::from_time_msg(m.header().stamp())) * 1e-9;
+  if (!std::isfinite(m.y_e())) return;
+  VehicleIo& io = *io_[i];
+  std::lock_guard<std::mutex> lock(io.tracking_mutex);
+  if (!io.y_e_late) io.y_e_late.emplace(t + kSummaryWindow);
+  io.y_e_all.add(t, m.y_e());
+  io.y_e_late->add(t, m.y_e());
+}
+
+void SimNode::wait_for_recorder(const std::chrono::steady_clock::time_point& deadline)
+{
+  // The recorder subscribes to a topic when it discovers its writer. Wait until the named node
+  // has a reader on each loop topic it is to record, so the recording starts at step 0.
+  const std::string& wanted = params_.wait_for_recorder;
+  auto is_recorder = [&](const std::string& node) {
+    if (wanted.front() == '/') return node == wanted;
+    return node == "/" + wanted ||
+           (node.size() > wanted.size() + 1 &&
+            node.compare(node.size() - wanted.size() - 1, std::string::npos, "/" + wanted) == 0);
+  };
+  dds::Graph graph(node_);
+  std::vector<std::string> missing;
+  for (;;) {
+    const std::uint64_t seen = graph.generation();
+    std::set<std::string> read;
+    for (const auto& e : graph.endpoints())
+      if (e.kind == dds::DiscoveredEndpoint::Kind::kReader && is_recorder(e.node)) read.insert(e.topic);
+    missing.clear();
+    for (const auto& io : io_)
+      for (const std::string& relative : params_.recorder_topics) {
+        const std::string topic = io->ns + "/" + relative;
+        if (!read.count(topic)) missing.push_back(topic);
+      }
+    if (missing.empty() || dds::Shutdown::requested()) break;
+    if (Clock::now() >= deadline) {
+      std::string topics;
+      for (const auto& t : missing) topics += " " + t;
+      service::log::warn() << "recorder '" << wanted << "' has no reader on" << topics
+                           << " within startup_timeout; starting anyway (the recording may lack the first steps)";
+      return;
+    }
+    graph.wait_for_change(seen, std::chrono::milliseconds(100));
+  }
+}
+
 void SimNode::wait_for_peers()
 {
   if (params_.mode != SimMode::kLockstep || params_.startup_timeout <= 0) return;
@@ -322,50 +401,148 @@ void SimNode::wait_for_peers()
     }
     if (dds::Shutdown::requested()) return;
   }
+  if (!params_.wait_for_recorder.empty()) wait_for_recorder(deadline);
   // These were the writers' sides of discovery; a reader accepts samples once its side has matched
   // too (a latched sample refused before that is repaired only at the next heartbeat, 0.1 s).
   dds::Shutdown::wait_for(std::chrono::milliseconds(200));
 }
 
+void SimNode::log_crash(const VehicleOutputs& o)
+{
+  const GroundState& g = sim_.ground(o.vehicle);
+  std::ostringstream what;
+  what << sim_.vehicle_name(o.vehicle) << " crashed at t = " << g.crash_time << " s: altitude " << g.crash_z
+       << " m reached floor_altitude " << params_.floor_altitude << " m at (x, y) = (" << g.crash_x << ", " << g.crash_y
+       << ") m; it is no longer stepped (a reset flies it again)";
+  service::log::error(what.str());
+}
+
 void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
 {
+  std::vector<Publication> p;
+  p.reserve(16);
+  auto add = [&p](auto& publisher, auto message) {
+    auto* pub = publisher.get();
+    p.push_back({pub, [pub, m = std::move(message)] { return pub->publish(m); }});
+  };
+  const double altitude = sim_.altitude_command();
   for (const VehicleOutputs& o : out) {
     VehicleIo& io = *io_[o.vehicle];
-    if (o.episode_start) io.episode_pub->publish(episode_msg(*o.episode_start));
+    if (o.episode_start) add(io.episode_pub, episode_msg(*o.episode_start));
+    if (o.crashed_now) {
+      log_crash(o);
+      add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, true));
+    }
     if (!o.running) continue;
     if (io.gnss) {
-      for (const auto& s : o.gnss) io.gnss->publish(gnss_msg(s));
-      for (const auto& s : o.imu) io.imu->publish(imu_msg(s));
-      for (const auto& s : o.airspeed) io.airspeed->publish(airspeed_msg(s));
+      for (const auto& s : o.gnss) add(io.gnss, gnss_msg(s));
+      for (const auto& s : o.imu) add(io.imu, imu_msg(s));
+      for (const auto& s : o.airspeed) add(io.airspeed, airspeed_msg(s));
     }
-    io.truth->publish(truth_msg(o.truth, t_ns, o.step, o.episode));
-    if (io.state) io.state->publish(perfect_state_msg(o.truth, t_ns));
+    add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
+    if (io.state) add(io.state, perfect_state_msg(o.truth, t_ns));
   }
   msg::Clock c;
   c.clock(dds::to_time_msg(t_ns));
-  clock_pub_->publish(c);
+  add(clock_pub_, c);
+  deliver(std::move(p));
+}
+
+void SimNode::deliver(std::vector<Publication> publications)
+{
+  std::size_t i = 0;
+  while (i < publications.size() && publications[i].write()) ++i;
+  if (params_.mode == SimMode::kLockstep && i == publications.size()) {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    delivering_ = false;
+    // Every awaited command came during the writes (or none is awaited): the main thread advances.
+    if (step_open_ && awaiting_ == 0) command_cv_.notify_all();
+    return;
+  }
+  if (i == publications.size()) return;
+  if (params_.mode != SimMode::kLockstep) {  // realtime: the wall clock does not wait
+    for (; i < publications.size(); ++i)
+      if (!publications[i].write()) {
+        ++unpublished_;
+        service::log::warn_once(
+            "sim:unpublished:" + publications[i].writer->topic_name(),
+            "a " + publications[i].writer->topic_name() +
+                " sample was dropped: a reliable reader (a recorder?) did not keep up (realtime does not wait; "
+                "counted as unpublished_samples)");
+      }
+    return;
+  }
+  ++throttled_steps_;
+  std::deque<Publication> rest(std::make_move_iterator(publications.begin() + static_cast<std::ptrdiff_t>(i)),
+                               std::make_move_iterator(publications.end()));
+  // The main thread writes the rest (a receive thread must not wait for acknowledgments it would
+  // itself deliver); the step stays undelivered until then.
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  pending_publications_ = std::move(rest);
+  command_cv_.notify_all();
+}
+
+void SimNode::deliver_pending(std::deque<Publication> publications)
+{
+  const auto start = Clock::now();
+  bool told = false;
+  while (!publications.empty()) {
+    if (publications.front().write()) {
+      publications.pop_front();
+      continue;
+    }
+    if (dds::Shutdown::requested()) {
+      unpublished_ += publications.size();
+      return;
+    }
+    if (!told && Clock::now() - start > std::chrono::seconds(1)) {
+      told = true;
+      service::log::warn()
+          << publications.front().writer->topic_name()
+          << ": waiting for a reliable reader's acknowledgments for over 1 s (a slow or dead recorder? a killed "
+             "reader is dropped after its lease); the loop waits, nothing is lost";
+    }
+    publications.front().writer->wait_for_acknowledgments(std::chrono::milliseconds(20));
+  }
 }
 
 void SimNode::update_diagnostics()
 {
   std::lock_guard<std::mutex> sim_lock(sim_mutex_);  // after command_mutex_ (the callers hold it)
   std::uint64_t steps = sim_.step_index(), clipped = 0, non_finite = 0, timeouts = 0, ignored = 0, resets = 0;
+  std::uint64_t unflyable = 0, crashes = 0;
+  std::string crashed;  // the vehicles on the ground now
   for (std::size_t i = 0; i < io_.size(); ++i) {
     const VehicleCounters& c = sim_.counters(i);
     clipped += c.clipped_commands;
     non_finite += c.non_finite_commands;
     resets += c.resets;
+    unflyable += c.unflyable_commands;
+    crashes += c.crashes;
     timeouts += io_[i]->timeouts;
     ignored += io_[i]->ignored;
+    if (sim_.ground(i).crashed) crashed += (crashed.empty() ? "" : ", ") + sim_.vehicle_name(i);
   }
+  if (!sim_.first_unflyable().empty())
+    service::log::warn_once("sim:unflyable", sim_.first_unflyable() + " (counted as unflyable_commands)");
   diagnostics_->counter("steps").store(static_cast<std::int64_t>(steps));
   diagnostics_->counter("clipped_commands").store(static_cast<std::int64_t>(clipped));
   diagnostics_->counter("non_finite_commands").store(static_cast<std::int64_t>(non_finite));
   diagnostics_->counter("lockstep_timeouts").store(static_cast<std::int64_t>(timeouts));
   diagnostics_->counter("ignored_commands").store(static_cast<std::int64_t>(ignored));
   diagnostics_->counter("resets").store(static_cast<std::int64_t>(resets));
-  if (clipped > 0 || non_finite > 0)
+  diagnostics_->counter("unflyable_commands").store(static_cast<std::int64_t>(unflyable));
+  diagnostics_->counter("crashes").store(static_cast<std::int64_t>(crashes));
+  diagnostics_->counter("throttled_steps").store(static_cast<std::int64_t>(throttled_steps_.load()));
+  diagnostics_->counter("unpublished_samples").store(static_cast<std::int64_t>(unpublished_.load()));
+  if (!crashed.empty())
+    diagnostics_->set_status(service::Level::kError, "crashed (reached floor_altitude): " + crashed);
+  else if (clipped > 0 || non_finite > 0)
     diagnostics_->set_status(service::Level::kWarn, "commands outside the actuator box were clipped");
+  else if (unflyable > 0)
+    diagnostics_->set_status(service::Level::kWarn, "commanded airspeeds outside what the airframe holds");
+  else if (crashes > 0)
+    diagnostics_->set_status(service::Level::kWarn, "a vehicle crashed earlier (reset since)");
   else if (timeouts > 0)
     diagnostics_->set_status(service::Level::kWarn, "lockstep timeouts");
 }
@@ -373,6 +550,7 @@ void SimNode::update_diagnostics()
 bool SimNode::run_complete() const
 {
   if (params_.max_steps > 0 && sim_.step_index() >= params_.max_steps) return true;
+  if (params_.stop_when_all_crashed && sim_.all_crashed()) return true;
   return params_.duration > 0 && sim_.time_ns() >= std::llround(params_.duration * 1e9);
 }
 
@@ -385,7 +563,6 @@ SimNode::StepCommands SimNode::claim_step()
     io.awaited = false;
   }
   step_open_ = false;
-  step_idle_ = false;
   return commands;
 }
 
@@ -428,8 +605,7 @@ void SimNode::open_step()
     }
     ++step_serial_;
     step_open_ = true;
-    step_idle_ = awaiting_ == 0;
-    if (step_idle_) command_cv_.notify_all();
+    delivering_ = true;
   }
   // Commands for this step can only follow these outputs: the step is open before they leave.
   publish(out, t_ns);
@@ -445,7 +621,19 @@ int SimNode::run_lockstep()
   auto last_diag = Clock::now();
   while (!finished_) {
     // In slices, so a SIGINT/SIGTERM and the diagnostics are served without a callback into this object.
-    command_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished_ || (step_open_ && step_idle_); });
+    command_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
+      return finished_ || !pending_publications_.empty() || (step_open_ && !delivering_ && awaiting_ == 0);
+    });
+    if (!pending_publications_.empty()) {  // outputs a reader has not made room for yet
+      std::deque<Publication> rest;
+      rest.swap(pending_publications_);
+      lock.unlock();
+      deliver_pending(std::move(rest));
+      lock.lock();
+      delivering_ = false;
+      deadline = Clock::now() + timeout;  // the step's commands can only come now
+      continue;
+    }
     const auto now = Clock::now();
     if (now - last_diag > std::chrono::milliseconds(200)) {
       update_diagnostics();
@@ -456,10 +644,11 @@ int SimNode::run_lockstep()
       watched = step_serial_;
       deadline = now + timeout;
     }
-    if (!step_open_) continue;  // a callback is advancing right now
+    if (!step_open_ || delivering_) continue;  // a callback is advancing, or the outputs are going out
+    const bool complete = awaiting_ == 0;      // nobody awaited, or every command came during the writes
     const bool stopping = dds::Shutdown::requested();
-    if (!(step_idle_ || stopping || now >= deadline)) continue;
-    if (!step_idle_ && !stopping)
+    if (!(complete || stopping || now >= deadline)) continue;
+    if (!complete && !stopping)
       for (auto& io : io_)
         if (io->awaited && !io->ready) {  // steps with its last command
           ++io->timeouts;
@@ -535,13 +724,14 @@ int SimNode::run()
   if (params_.mode == SimMode::kLockstep) run_lockstep();
   else run_realtime();
   wall_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
+  flush_writers();
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     update_diagnostics();
   }
   diagnostics_->publish_now();
   const std::string text = summary();
-  std::cout << text << std::flush;
+  std::cout << text << summary_lines() << std::flush;
   if (!params_.summary_file.empty()) {
     std::ofstream f(params_.summary_file);
     f << text;
@@ -551,6 +741,74 @@ int SimNode::run()
     }
   }
   return 0;
+}
+
+void SimNode::flush_writers()
+{
+  // The run ends faster than a recorder drains: a writer deleted with samples not yet acknowledged
+  // takes them with it (a recording of a 0.3 s lockstep flight held 273 of its 500 sim/truth
+  // samples). Bounded, so a dead reader only delays the exit.
+  std::vector<dds::WriterEndpoint*> writers{clock_pub_.get()};
+  auto add = [&writers](const auto& publisher) {
+    if (publisher) writers.push_back(publisher.get());
+  };
+  for (const auto& io : io_) {
+    add(io->gnss);
+    add(io->imu);
+    add(io->airspeed);
+    add(io->truth);
+    add(io->state);
+    add(io->episode_pub);
+  }
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  for (dds::WriterEndpoint* w : writers) {
+    while (!w->wait_for_acknowledgments(std::chrono::milliseconds(100))) {
+      if (dds::Shutdown::requested() || Clock::now() >= deadline) {
+        service::log::warn()
+            << w->topic_name()
+            << ": a reliable reader has not acknowledged every sample at the end of the run; exiting anyway";
+        return;
+      }
+    }
+  }
+}
+
+std::string SimNode::summary_lines() const
+{
+  std::ostringstream s;
+  std::lock_guard<std::mutex> lock(sim_mutex_);
+  auto metres = [](double v) {
+    if (std::isnan(v)) return std::string("n/a");
+    std::ostringstream m;
+    m << std::fixed << std::setprecision(2) << v << " m";
+    return m.str();
+  };
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    const VehicleCounters& c = sim_.counters(i);
+    const GroundState& g = sim_.ground(i);
+    const VehicleIo& io = *io_[i];
+    s << "curvetrack-sim: summary: " << sim_.vehicle_name(i) << ": " << c.steps << " steps (" << std::fixed
+      << std::setprecision(1) << static_cast<double>(sim_.time_ns()) * 1e-9 << " s)" << std::defaultfloat
+      << ", y_e RMSE ";
+    {
+      std::lock_guard<std::mutex> tracking_lock(io.tracking_mutex);
+      if (io.y_e_all.samples() == 0)
+        s << "n/a (no control/tracking received)";
+      else
+        s << metres(io.y_e_all.value()) << " (" << metres(io.y_e_late ? io.y_e_late->value() : std::nan(""))
+          << " after 20 s)";
+    }
+    s << ", min z " << metres(g.min_z) << ", " << c.clipped_commands << " commands outside the box";
+    if (c.unflyable_commands > 0) s << ", " << c.unflyable_commands << " outside what the airframe holds";
+    if (g.crashed)
+      s << ", CRASHED at t = " << std::fixed << std::setprecision(2) << g.crash_time << " s" << std::defaultfloat;
+    else if (c.crashes > 0)
+      s << ", crashed " << c.crashes << " times (reset since)";
+    else
+      s << ", not crashed";
+    s << "\n";
+  }
+  return s.str();
 }
 
 std::string SimNode::summary() const
@@ -567,6 +825,10 @@ std::string SimNode::summary() const
   s << "wall_time: " << wall_seconds_ << "\n";
   s << "steps_per_second: " << (wall_seconds_ > 0 ? static_cast<double>(sim_.step_index()) / wall_seconds_ : 0.0) << "\n";
   s << "rejected_paths: " << rejected_paths_.load() << "\n";
+  s << "throttled_steps: " << throttled_steps_.load()
+    << "  # steps whose outputs waited for a reader's acknowledgments\n";
+  s << "unpublished_samples: " << unpublished_.load() << "\n";
+  s << "clock_published: " << clock_pub_->published_count() << "\n";
   s << "vehicles:\n";
   for (std::size_t i = 0; i < io_.size(); ++i) {
     const VehicleCounters& c = sim_.counters(i);
@@ -579,6 +841,29 @@ std::string SimNode::summary() const
     s << "    lockstep_timeouts: " << io_[i]->timeouts << "\n";
     s << "    ignored_commands: " << io_[i]->ignored << "\n";
     s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
+    s << "    unflyable_commands: " << c.unflyable_commands << "\n";
+    const GroundState& g = sim_.ground(i);
+    s << "    crashes: " << c.crashes << "\n";
+    s << "    crashed: " << (g.crashed ? "true" : "false") << "\n";
+    if (c.crashes > 0)
+      s << "    crash: {t: " << g.crash_time << ", x: " << g.crash_x << ", y: " << g.crash_y << ", z: " << g.crash_z
+        << "}\n";
+    s << "    min_z: " << g.min_z << "\n";
+    s << "    altitude_command: " << sim_.altitude_command() << "\n";
+    // Samples written per topic (a recording of the run must hold as many).
+    const VehicleIo& io = *io_[i];
+    s << "    published: {sim/truth: " << io.truth->published_count()
+      << ", sim/episode: " << io.episode_pub->published_count();
+    if (io.gnss)
+      s << ", sensors/gnss: " << io.gnss->published_count() << ", sensors/imu: " << io.imu->published_count()
+        << ", sensors/airspeed: " << io.airspeed->published_count();
+    if (io.state) s << ", state: " << io.state->published_count();
+    s << "}\n";
+    {
+      std::lock_guard<std::mutex> lock(io.tracking_mutex);
+      s << "    tracking: {samples: " << io.y_e_all.samples() << ", y_e_rmse: " << io.y_e_all.value()
+        << ", y_e_rmse_after_20s: " << (io.y_e_late ? io.y_e_late->value() : std::nan("")) << "}\n";
+    }
     // The final truth to the last bit: two lockstep runs with the same inputs must agree here.
     const aircraft::TruthState t = sim_.truth(i);
     s << std::setprecision(17) << "    final: {x: " << t.x << ", y: " << t.y << ", psi: " << t.psi << ", airspeed: " << t.airspeed

@@ -6,11 +6,13 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 // Before the Fast DDS headers: included after them, Eigen 3.4 fails on the Vector2d brace
@@ -26,6 +28,7 @@
 #include "curvetrack_msgs/Path.h"
 #include "curvetrack_msgs/SimCommand.h"
 #include "curvetrack_msgs/SimTruth.h"
+#include "curvetrack_msgs/TrackingStatus.h"
 #include "curvetrack_msgs/VehicleState.h"
 #include "dds/node.hpp"
 #include "service/diagnostics.hpp"
@@ -35,7 +38,7 @@ namespace curvetrack::sim {
 // Message conversions (pure, tested without DDS).
 SimCommandData from_msg(const curvetrack_msgs::msg::SimCommand& m);
 curvetrack_msgs::msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step,
-                                         std::uint32_t episode);
+                                         std::uint32_t episode, double altitude_command = 0.0, bool crashed = false);
 // The perfect state of publish_state: truth, zero covariance, status OK.
 curvetrack_msgs::msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns);
 curvetrack_msgs::msg::EpisodeStart episode_msg(const EpisodeStartData& e);
@@ -52,6 +55,9 @@ class SimNode {
   // Runs until max_steps / duration / shutdown; prints (and writes) the summary. Returns the exit code.
   int run();
   std::string summary() const;
+  // One line per vehicle, "summary: /uav1: ...": tracking error (from control/tracking), min z,
+  // commands outside the box, crashed or not. The launcher repeats these lines last.
+  std::string summary_lines() const;
 
  private:
   struct VehicleIo;
@@ -59,6 +65,8 @@ class SimNode {
   void on_sim_command(std::size_t vehicle, const curvetrack_msgs::msg::SimCommand& msg);
   void on_path(std::size_t vehicle, const curvetrack_msgs::msg::Path& msg);
   void wait_for_peers();
+  void wait_for_recorder(const std::chrono::steady_clock::time_point& deadline);
+  void on_tracking(std::size_t vehicle, const curvetrack_msgs::msg::TrackingStatus& msg);
   // Per vehicle, the (u_v, u_w) a step flies; none: the vehicle keeps its last command.
   using StepCommands = std::vector<std::optional<std::pair<double, double>>>;
   int run_lockstep();
@@ -70,7 +78,20 @@ class SimNode {
   void open_step();
   StepCommands claim_step();  // command_mutex_ held
   bool run_complete() const;  // max_steps or duration reached (sim_mutex_ held)
+  // One sample to write; a full keep_all history makes write() fail (QosPreset::keep_all).
+  struct Publication {
+    dds::WriterEndpoint* writer = nullptr;
+    std::function<bool()> write;
+  };
   void publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns);
+  // Writes in order. Lockstep: on a receive thread the first refused write and the rest go to the
+  // main thread (pending_publications_), which waits for acknowledgments and retries: a lagging
+  // reliable reader throttles the loop, nothing is dropped. Realtime: a refused write is dropped
+  // and counted (the wall clock does not wait).
+  void deliver(std::vector<Publication> publications);
+  void deliver_pending(std::deque<Publication> publications);  // main thread
+  void log_crash(const VehicleOutputs& o);
+  void flush_writers();  // waits (bounded) until reliable readers acknowledged every sample
   void update_diagnostics();
 
   dds::Node& node_;
@@ -87,11 +108,14 @@ class SimNode {
   std::int64_t awaited_stamp_ns_ = -1;
   // Lockstep: the open step (its commands are awaited) and its number; finished_ once the run ends.
   bool step_open_ = false;
-  bool step_idle_ = false;  // the open step awaits no vehicle: the main thread advances it
+  bool delivering_ = false;  // the open step's outputs are being written: no command advances it yet
   std::size_t awaiting_ = 0;
   std::uint64_t step_serial_ = 0;
   bool finished_ = false;
   std::atomic<std::uint64_t> rejected_paths_{0};
+  std::deque<Publication> pending_publications_;   // command_mutex_: handed to the main thread
+  std::atomic<std::uint64_t> throttled_steps_{0};  // steps whose outputs waited for a reader
+  std::atomic<std::uint64_t> unpublished_{0};      // samples given up (realtime, or shutdown)
   double wall_seconds_ = 0.0;
 };
 

@@ -73,6 +73,9 @@ config::Schema SimParams::schema()
       .range(0.0, 100.0);
   s.add_double("fixed_wing.airspeed_min", d.airspeed_min, "m/s",
                "autopilot stall protection: airspeed commands below are raised to this").greater_than(0.0);
+  s.add_double("fixed_wing.airspeed_max", d.airspeed_max, "m/s",
+               "autopilot: airspeed commands above are lowered to this")
+      .greater_than(0.0);
   s.add_double("fixed_wing.design_airspeed", d.design_airspeed, "m/s",
                "trim speed at which the autopilot gains are designed").greater_than(0.0);
   add_timing(s, "gnss", d.gnss.rate, d.gnss.latency, "GNSS");
@@ -85,6 +88,17 @@ config::Schema SimParams::schema()
   add_noise(s, "imu.yaw_rate", d.imu.yaw_rate, "rad/s", "yaw rate");
   add_timing(s, "airspeed", d.airspeed.rate, d.airspeed.latency, "airspeed");
   add_noise(s, "airspeed.airspeed", d.airspeed.airspeed, "m/s", "airspeed");
+  s.add_double(
+       "floor_altitude", d.floor_altitude, "m",
+       "a vehicle at or below this altitude has crashed: it stops, sim/truth says so, diagnostics ERROR (ground: 0)")
+      .range(-1000.0, 10000.0);
+  s.add_bool("stop_when_all_crashed", d.stop_when_all_crashed, "end the run once every vehicle has crashed");
+  s.add_string("wait_for_recorder", "",
+               "lockstep: before step 0 also wait until this node (e.g. recorder) has a reader on every topic of the "
+               "loop it records (sim/truth at least); \"\" = do not wait");
+  s.add_string_list(
+      "recorder_topics", d.recorder_topics,
+      "with wait_for_recorder: the topics (relative to each vehicle's namespace) it must read before step 0");
   s.add_double("map_radius", d.map_radius, "m", "resets with |x| or |y| beyond this are refused").greater_than(0.0);
   s.add_double("max_wind", d.max_wind, "m/s", "SET_WIND beyond this speed is refused").greater_than(0.0);
   s.add_string("summary_file", "", "also write the run summary (YAML) to this file");
@@ -138,6 +152,9 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.mass = p.get_double("fixed_wing.mass");
   if (r.mass != 0.0 && r.mass < 1.0) throw p.error("fixed_wing.mass", "must be 0 (published) or at least 1 kg");
   r.airspeed_min = p.get_double("fixed_wing.airspeed_min");
+  r.airspeed_max = p.get_double("fixed_wing.airspeed_max");
+  if (r.airspeed_max <= r.airspeed_min)
+    throw p.error("fixed_wing.airspeed_max", "must be above fixed_wing.airspeed_min");
   r.design_airspeed = p.get_double("fixed_wing.design_airspeed");
   r.gnss.rate = p.get_double("gnss.rate");
   r.gnss.latency = p.get_double("gnss.latency");
@@ -152,6 +169,19 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.airspeed.rate = p.get_double("airspeed.rate");
   r.airspeed.latency = p.get_double("airspeed.latency");
   r.airspeed.airspeed = noise(p, "airspeed.airspeed");
+  r.floor_altitude = p.get_double("floor_altitude");
+  if (!(r.altitude > r.floor_altitude))
+    throw p.error("floor_altitude",
+                  "the flight altitude (" + config::format_double(r.altitude) + " m) must be above it");
+  r.stop_when_all_crashed = p.get_bool("stop_when_all_crashed");
+  r.wait_for_recorder = p.get_string("wait_for_recorder");
+  if (!r.wait_for_recorder.empty() &&
+      names::node_name_error(r.wait_for_recorder.substr(r.wait_for_recorder.rfind('/') + 1)) != "")
+    throw p.error("wait_for_recorder", "not a node name: '" + r.wait_for_recorder + "'");
+  r.recorder_topics = p.get_string_list("recorder_topics");
+  for (const std::string& t : r.recorder_topics)
+    if (t.empty() || t.front() == '/')
+      throw p.error("recorder_topics", "'" + t + "': give topics relative to the vehicle namespace");
   r.map_radius = p.get_double("map_radius");
   r.max_wind = p.get_double("max_wind");
   r.summary_file = p.get_string("summary_file");
@@ -179,6 +209,8 @@ void SimParams::validate() const
   const std::string why = box.validation_error();
   if (!why.empty()) throw std::invalid_argument("box: " + why);
   if (!steady_wind.allFinite()) throw std::invalid_argument("wind.steady must be finite");
+  if (!(altitude > floor_altitude)) throw std::invalid_argument("altitude must be above floor_altitude");
+  if (!(airspeed_max > airspeed_min)) throw std::invalid_argument("fixed_wing.airspeed_max must be above airspeed_min");
   gnss.validate();
   imu.validate();
   airspeed.validate();

@@ -46,10 +46,17 @@ struct SimParams {
   // scales the inertia with it (same shape, lighter build) so slower speeds can be flown.
   double mass = 0.0;                           // [kg]
   double airspeed_min = 16.0;                  // autopilot stall protection floor [m/s]
+  double airspeed_max = 30.0;                  // autopilot's highest airspeed command [m/s]
   double design_airspeed = 19.0;               // trim point the autopilot gains are designed at [m/s]
   aircraft::GnssParams gnss;
   aircraft::ImuParams imu;
   aircraft::AirspeedParams airspeed;
+  // The ground: a vehicle at or below this altitude has crashed (stops, reported, ERROR).
+  double floor_altitude = 0.0;        // [m]; the terrain is z = 0
+  bool stop_when_all_crashed = true;  // end the run once every vehicle has crashed
+  // Lockstep start: also wait until this node (a recorder) reads every loop topic it records.
+  std::string wait_for_recorder;  // node name, e.g. "recorder"; "" = do not wait
+  std::vector<std::string> recorder_topics{"sim/truth", "sim/episode", "state", "control/command", "control/tracking"};
   double map_radius = 100000.0;                // resets beyond |x| or |y| > this are refused [m]
   double max_wind = 40.0;                      // SET_WIND beyond this speed is refused [m/s]
   std::string summary_file;                    // "" = print only
@@ -64,6 +71,12 @@ struct SimParams {
   }
   // Throws std::invalid_argument (for structs built in code, e.g. tests and benchmarks).
   void validate() const;
+  // The airspeeds the model flies as commanded: [airspeed_min, airspeed_max] for the fixed wing
+  // (its autopilot flies others at the nearest limit), everything for the kinematic model.
+  bool airframe_holds(double airspeed) const
+  {
+    return model != VehicleModel::kFixedWing || (airspeed >= airspeed_min && airspeed <= airspeed_max);
+  }
 };
 
 const char* to_string(SimMode m);

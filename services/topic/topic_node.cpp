@@ -73,12 +73,23 @@ int run_list_or_info(dds::Node& node, const TopicCommand& c, std::ostream& out, 
   if (c.verb == TopicCommand::Verb::kList) {
     sleep_until(end);
   } else {
-    // info: done once the topic is known and discovery has been quiet for a moment.
+    // info listens as long as list (it stopped after 0.5 s without news once the topic was known:
+    // a publisher discovered later was missing, "Publisher count: 0" where list showed 1), but
+    // ends early when the topic's endpoints have not changed for a whole announcement period
+    // (1 s is longer than the bundled profiles' 0.5 s) after both kinds were seen.
+    auto kinds = [&] {
+      bool writer = false, reader = false;
+      for (const auto& e : graph.endpoints()) {
+        if (e.topic != c.topic || e.participant == own) continue;
+        (e.kind == dds::DiscoveredEndpoint::Kind::kWriter ? writer : reader) = true;
+      }
+      return std::make_pair(writer, reader);
+    };
     for (;;) {
       const std::uint64_t seen = graph.generation();
-      const bool known = !format_info(c.topic, graph.endpoints(), own).empty();
+      const auto [writer, reader] = kinds();
       if (Clock::now() >= end || dds::Shutdown::requested()) break;
-      if (!graph.wait_for_change(seen, known ? 500ms : 100ms) && known) break;
+      if (!graph.wait_for_change(seen, 1s) && writer && reader) break;
     }
   }
   const auto endpoints = graph.endpoints();
@@ -131,7 +142,10 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
     }
     cv.notify_all();
   };
-  const dds::QosPreset qos = dds::compatible_reader_qos(writers, 100);
+  dds::QosPreset qos = dds::compatible_reader_qos(writers, 100);
+  // hz measures the rate of new samples: a transient_local reader is sent the writers' history on
+  // matching, a burst that read as ~60 Hz with a 0.000 s minimum on a 50 Hz durable topic.
+  if (!echo) qos.durability = dds::QosPreset::Durability::kVolatile;
   dds::RawSubscription subscription(node, c.topic, type, qos, on_message);
   dds::Shutdown::on_shutdown([&] {
     std::lock_guard<std::mutex> lock(mutex);

@@ -3,7 +3,7 @@
 //
 //   curvetrack-dds-probe talk   [options]   publish samples of the chosen types
 //   curvetrack-dds-probe listen [options]   receive them and compare field for field
-// Options: --types all|Name,Name  --qos sensor|reliable|latched|samples  --seed N  --count N
+// Options: --types all|Name,Name  --qos sensor|reliable|latched|samples|durable  --seed N  --count N
 //          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
 //          --expect-incompatible  --stay
 //          --dds-profile FILE
@@ -49,17 +49,25 @@ struct Options {
   std::string profile;
 };
 
+const char* const kUsage =
+    "usage: curvetrack-dds-probe talk|listen [--types all|A,B] [--qos sensor|reliable|latched|samples|durable] "
+    "[--seed N] [--count N] [--ns NS] [--wait-subscribers N] [--wait-publishers N] [--go-file FILE] [--timeout-ms N] "
+    "[--expect-incompatible] [--stay] [--dds-profile FILE]\n";
+
 [[noreturn]] void usage_error(const std::string& why)
 {
-  std::cerr << "curvetrack-dds-probe: " << why << "\nusage: curvetrack-dds-probe talk|listen [--types all|A,B] "
-            << "[--qos sensor|reliable|latched|samples] [--seed N] [--count N] [--ns NS] [--wait-subscribers N] "
-            << "[--wait-publishers N] [--go-file FILE] [--timeout-ms N] [--expect-incompatible] [--stay] [--dds-profile FILE]\n";
+  std::cerr << "curvetrack-dds-probe: " << why << "\n" << kUsage;
   std::exit(2);
 }
 
 Options parse(int argc, char** argv)
 {
   Options o;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    }
   if (argc < 2) usage_error("missing mode");
   o.mode = argv[1];
   if (o.mode != "talk" && o.mode != "listen") usage_error("unknown mode '" + o.mode + "'");
@@ -97,8 +105,8 @@ Options parse(int argc, char** argv)
     else if (a == "--dds-profile") o.profile = value(i);
     else usage_error("unknown option '" + a + "'");
   }
-  if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples")
-    usage_error("--qos must be sensor, reliable, latched or samples, got '" + o.qos + "'");
+  if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples" && o.qos != "durable")
+    usage_error("--qos must be sensor, reliable, latched, samples or durable, got '" + o.qos + "'");
   return o;
 }
 
@@ -107,6 +115,7 @@ dds::QosPreset preset(const std::string& name)
   if (name == "sensor") return dds::QosPreset::sensor();
   if (name == "latched") return dds::QosPreset::latched();
   if (name == "samples") return dds::QosPreset::samples();
+  if (name == "durable") return dds::QosPreset::reliable_durable(10);  // state, command: a history for late joiners
   return dds::QosPreset::reliable(10);
 }
 

@@ -309,6 +309,8 @@ inline void fill(curvetrack_msgs::msg::SimTruth& m, SampleFiller& f)
   m.u_v(f.real());
   m.u_w(f.real());
   m.clipped_commands(f.integer<uint64_t>());
+  m.altitude_command(f.real());
+  m.crashed(f.flag());
 }
 
 inline void fill(builtin_interfaces::msg::Time& m, SampleFiller& f)

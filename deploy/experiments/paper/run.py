@@ -9,8 +9,8 @@ Phase 1 (learning): IRL policy iteration on the kinematic sim in lockstep on dep
   recorder on /learner/status, /uav1/learning/policy and /uav1/learning/samples -> OUT/training.mcap.
   Ends when the learner stops (converged, or max_iterations) -> OUT/trained_policy.yaml.
 Phase 2 (evaluation): per controller (irl with the phase-1 policy, plos, nlgl, bs) the 6-DOF fixed
-  wing in lockstep on deploy/paths/hil.yaml (closed, v_d 15) with 10 <= u_v <= 18, the lighter
-  airframe variant (7 kg, airspeed_min 11, design airspeed 15: docs/aircraft.md), steady wind plus
+  wing in lockstep on deploy/paths/hil.yaml (closed, v_d 15) with the HIL box and the airframe that
+  holds it (deploy/params/airframe_hil.yaml: 10 <= u_v <= 18, 5 kg, airspeed_min 9.5), steady wind plus
   light Dryden gusts (fixed seed), the estimator, the controller, the recorder -> OUT/<kind>.mcap.
   Every controller starts from the same pose: 30 m left of the path start, heading 0.5 rad further
   left than the path tangent (pointing away from the path), airspeed 15 m/s.
@@ -53,10 +53,23 @@ PUBLISH_DIR = os.path.join(REPO, "docs", "results", "paper")
 CONTROLLERS = ["irl", "plos", "nlgl", "bs"]
 NS = "/uav1"
 
-# Phase 2 set-up, one place (documented in the report README).
+# Phase 2 set-up, one place (documented in the report README). The vehicle -- the HIL box and the
+# airframe that can hold it -- is deploy/params/airframe_hil.yaml, as for deploy/launch/fly_fixed_wing.yaml.
+VEHICLE_FILE = os.path.join(DEPLOY, "params", "airframe_hil.yaml")
+
+
+def hil_vehicle():
+    """The box and airframe of VEHICLE_FILE, for the README (the services read the file itself)."""
+    with open(VEHICLE_FILE) as f:
+        doc = yaml.safe_load(f)
+    shared = doc["/**"]["ros__parameters"]
+    sim = doc["sim"]["ros__parameters"]
+    return {"box": dict(shared["box"]), "airspeed_min": shared["fixed_wing"]["airspeed_min"],
+            "airspeed_max": shared["fixed_wing"]["airspeed_max"], "mass": sim["fixed_wing"]["mass"],
+            "design_airspeed": sim["fixed_wing"]["design_airspeed"]}
+
+
 HIL = {
-    "box": {"v_min": 10.0, "v_max": 18.0, "w_max": 0.6},
-    "airframe": {"fixed_wing.mass": 7.0, "fixed_wing.airspeed_min": 11.0, "fixed_wing.design_airspeed": 15.0},
     "wind_steady": [3.0, 0.0],  # [m/s] east, north
     "gusts": "light",
     "seed": 7,
@@ -225,42 +238,28 @@ def training_launch(out, mode):
     }
 
 
-def controller_params_file(out, kind, policy):
-    """deploy/params/controller.yaml with this run's kind, policy and heading source, as a params file
-    of the run (an empty policy_file cannot be given with -p, and the baselines refuse one)."""
-    with open(params("controller.yaml")) as f:
-        doc = yaml.safe_load(f)
-    p = doc["controller"]["ros__parameters"]
-    p["kind"] = kind
-    p["heading_source"] = HIL["heading_source"]
-    p["policy_file"] = policy if kind == "irl" else ""
-    path = os.path.join(out, "launch", "controller_%s.yaml" % kind)
-    write_yaml(path, doc, "controller of the %s flight: deploy/params/controller.yaml plus kind, policy_file, "
-                          "heading_source" % kind)
-    return path
-
-
 def flight_launch(out, kind, policy, pose, duration):
-    sim = {"box.v_min": HIL["box"]["v_min"], "box.v_max": HIL["box"]["v_max"], "box.w_max": HIL["box"]["w_max"],
-           "wind.steady": HIL["wind_steady"], "wind.gusts": HIL["gusts"], "seed": HIL["seed"],
-           "initial_poses": pose, "duration": duration, "wait_for_truth_reader": True,
+    sim = {"wind.steady": HIL["wind_steady"], "wind.gusts": HIL["gusts"], "seed": HIL["seed"],
+           "initial_poses": pose, "duration": duration, "wait_for_recorder": "recorder",
            "summary_file": os.path.join(out, "logs", "%s_sim_summary.yaml" % kind)}
-    sim.update(HIL["airframe"])
+    controller = {"kind": kind, "heading_source": HIL["heading_source"]}
+    if kind == "irl":
+        controller["policy_file"] = policy
     return {
         "grace_period": 10.0,
         "services": [
             {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
-             "params_files": [params("planner_hil.yaml")]},
+             "params_files": [params("planner_hil.yaml"), VEHICLE_FILE]},
             {"name": "estimator", "executable": "curvetrack-estimator", "namespace": NS,
              "params_files": [params("estimator.yaml")]},
             {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
-             "params_files": [controller_params_file(out, kind, policy)]},
+             "params_files": [params("controller.yaml")], "parameters": controller},
             recorder_service(os.path.join(out, "%s.mcap" % kind), namespaces=[NS],
                              deny=[NS + "/sensors/*", NS + "/learning/samples"]),
             # Started last, after discovery has matched the others: its lockstep start waits for the
-            # controller and estimator, and (wait_for_truth_reader) for the recorder.
+            # controller and estimator, and (wait_for_recorder) until the recorder reads every loop topic.
             {"name": "sim", "executable": "curvetrack-sim", "namespace": NS,
-             "params_files": [params("sim_fixed_wing.yaml")], "parameters": sim,
+             "params_files": [params("sim_fixed_wing.yaml"), VEHICLE_FILE], "parameters": sim,
              "exit_with": True, "start_delay": 2.0},
         ],
     }
@@ -394,9 +393,13 @@ def main(argv):
             if code != 0 or not os.path.isfile(recording):
                 raise PhaseFailed("phase 2 (%s) failed (launcher exit %d): see %s" % (
                     kind, code, os.path.join(out, "logs", "phase2_%s.log" % kind)))
-            say("[experiment]   %-4s flown: %.1f s wall, %s steps (%s steps/s), %s lockstep timeouts, %s clipped -> %s" % (
-                kind, walls["phase 2: " + kind], summary.get("steps", "?"), summary.get("steps_per_second", "?"),
-                v.get("lockstep_timeouts", "?"), v.get("clipped_commands", "?"), recording))
+            crash = v.get("crash") if v.get("crashes") else None
+            say("[experiment]   %-4s flown: %.1f s wall, %s steps (%s steps/s), %s lockstep timeouts, %s clipped, "
+                "%s outside the airframe, min z %s m, %s -> %s" % (
+                    kind, walls["phase 2: " + kind], summary.get("steps", "?"), summary.get("steps_per_second", "?"),
+                    v.get("lockstep_timeouts", "?"), v.get("clipped_commands", "?"), v.get("unflyable_commands", "?"),
+                    fmt(v.get("min_z")), "CRASHED at t = %s s" % fmt(crash.get("t")) if isinstance(crash, dict) else "not crashed",
+                    recording))
         walls["phase 2 (evaluation)"] = time.monotonic() - t_phase2
         say("[experiment] phase 2 done %s: %.1f s wall" % (stamp(), walls["phase 2 (evaluation)"]))
 
@@ -507,12 +510,17 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                          iterations if iterations is not None else "?"))
         if probe:
             lines.append("* **Admissibility probe** (docs/algorithm.md section 7, before training): the initial LQR policy %s." % probe)
+    vehicle = hil_vehicle()
     lines.append("* **Phase 2 (evaluation)**: `curvetrack-sim` 6-DOF fixed wing (successive-loop-closure autopilot) in "
-                 "lockstep, the lighter airframe variant that can fly the HIL box (mass 7.0 kg, airspeed_min 11 m/s, "
-                 "design airspeed 15 m/s; the published 13.5 kg Aerosonde cannot fly below 14.5 m/s: docs/aircraft.md), "
+                 "lockstep with the HIL vehicle of `deploy/params/airframe_hil.yaml` (the one "
+                 "`deploy/launch/fly_fixed_wing.yaml` flies): box %g <= u_v <= %g m/s, |u_w| <= %g rad/s, and the "
+                 "lighter airframe variant that can hold it (mass %g kg, airspeed_min %g m/s, airspeed_max %g m/s, "
+                 "design airspeed %g m/s; the published 13.5 kg Aerosonde holds nothing below 16 m/s: docs/aircraft.md); "
                  "`curvetrack-estimator` (EKF on GNSS/IMU/airspeed), on `deploy/paths/hil.yaml` (Table 2, closed, "
-                 "2913 m, v_d = 15 m/s), box 10 <= u_v <= 18 m/s, |u_w| <= 0.6 rad/s; wind steady (%.1f, %.1f) m/s "
+                 "2913 m, v_d = 15 m/s); wind steady (%.1f, %.1f) m/s "
                  "(east, north) plus light Dryden gusts, seed %d; %.0f s of sim time per controller (one lap is 194 s)." % (
+                     vehicle["box"]["v_min"], vehicle["box"]["v_max"], vehicle["box"]["w_max"], vehicle["mass"],
+                     vehicle["airspeed_min"], vehicle["airspeed_max"], vehicle["design_airspeed"],
                      HIL["wind_steady"][0], HIL["wind_steady"][1], HIL["seed"], mode["duration"]))
     lines.append("* **Initial condition** (the same for every controller): pose x = %.1f m, y = %.1f m (ENU about WP 1), "
                  "psi = %.3f rad, airspeed %.0f m/s — %.0f m to the left of the path start (s = 0) along the path "
@@ -524,12 +532,16 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                  "as production trackers do in wind: docs/algorithm.md section 10)." % HIL["heading_source"])
     lines.append("")
     lines.append("## Per flight (sim run summaries)")
-    lines.append("| controller | steps | steps/s | lockstep timeouts | sim clipped commands |")
-    lines.append("|---|---|---|---|---|")
+    lines.append("| controller | steps | steps/s | lockstep timeouts | sim clipped commands | outside the airframe | "
+                 "min z [m] | crashed |")
+    lines.append("|---|---|---|---|---|---|---|---|")
     for kind, s in summaries.items():
         v = vehicle_summary(s)
-        lines.append("| %s | %s | %s | %s | %s |" % (kind, s.get("steps", "?"), s.get("steps_per_second", "?"),
-                                                   v.get("lockstep_timeouts", "?"), v.get("clipped_commands", "?")))
+        crash = v.get("crash") if v.get("crashes") else None
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            kind, s.get("steps", "?"), s.get("steps_per_second", "?"), v.get("lockstep_timeouts", "?"),
+            v.get("clipped_commands", "?"), v.get("unflyable_commands", "?"), fmt(v.get("min_z")),
+            "**yes**, at t = %s s" % fmt(crash.get("t")) if isinstance(crash, dict) else "no"))
     lines.append("")
     if rows:
         lines.append("## Headline metrics (from metrics.csv)")

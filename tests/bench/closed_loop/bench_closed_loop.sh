@@ -5,6 +5,9 @@
 # to 1 (0: the sim publishes the state itself, the training set-up). Prints the sim's run summary
 # (steps, wall_time, steps_per_second, lockstep timeouts) and the thread wake-ups per step of the
 # controller and estimator. Not run by ctest: a measurement (KEEP_LOGS=DIR keeps the logs).
+# RECORD=1 also records /uav1 (everything but the IRL samples) with curvetrack-recorder, started
+# first; SIM_ARGS adds sim arguments (e.g. "-p wait_for_recorder:=recorder"). The recorder's
+# per-topic counts are printed after the summary.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../.." && pwd)
@@ -22,6 +25,12 @@ cleanup() {
 }
 trap cleanup EXIT
 export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$(( ($$ % 100) + 100 ))}
+recorder_pid=""
+if [ "${RECORD:-0}" = 1 ]; then
+  "$bin/curvetrack-recorder" -o "$out/run.mcap" --namespaces /uav1 --deny /uav1/learning/samples >"$out/recorder.log" 2>&1 &
+  recorder_pid=$!
+  sleep 1
+fi
 "$bin/curvetrack-planner" --ns /uav1 -p path_file:="$repo/deploy/paths/training.yaml" >"$out/planner.log" 2>&1 &
 pids="$pids $!"
 "$bin/curvetrack-controller" --ns /uav1 -p use_sim_time:=true -p kind:=irl \
@@ -35,8 +44,11 @@ else
   state="-p publish_state:=true -p publish_sensors:=false"
 fi
 # shellcheck disable=SC2086
+# The training path's box (14 <= u_v <= 24) needs an airframe that holds 14 m/s: the 7 kg variant
+# (the published 13.5 kg one sinks at the box minimum and reaches the ground after ~200 s).
 "$bin/curvetrack-sim" --ns /uav1 -p mode:=lockstep -p model:="$model" $state -p max_steps:="$steps" \
-    -p summary_file:="$out/summary.yaml" >"$out/sim.log" 2>&1
+    -p fixed_wing.mass:=7 -p fixed_wing.airspeed_min:=11 \
+    -p summary_file:="$out/summary.yaml" ${SIM_ARGS:-} >"$out/sim.log" 2>&1
 echo "model: $model  estimator: $with_estimator  steps: $steps  (ROS_DOMAIN_ID $ROS_DOMAIN_ID)"
 cat "$out/summary.yaml"
 # Thread wake-ups (voluntary context switches of all threads, start-up included) per step: what a
@@ -53,3 +65,7 @@ set -- $pids
 printf 'wakeups_per_step: {controller: %s' "$(wakeups "$2")"
 [ "$with_estimator" = 1 ] && printf ', estimator: %s' "$(wakeups "$3")"
 printf '}\n'
+if [ -n "$recorder_pid" ]; then
+  kill -INT "$recorder_pid" && wait "$recorder_pid" || true
+  sed -n '/topic counts/,$p' "$out/recorder.log"
+fi

@@ -59,6 +59,31 @@ TEST(SignalMetrics, RmsWeighsSamplesByTheTimeTheyCover)
   EXPECT_NEAR(rms(t, e), 2.0 / 3.0, 1e-12);
 }
 
+TEST(SignalMetrics, RunningRmsEqualsTheRecordsRms)
+{
+  // Uneven spacing, a window, a repeated and a late sample (ignored).
+  std::vector<double> t, e;
+  for (int i = 0; i < 400; ++i) {
+    t.push_back(0.02 * i + (i % 7 == 0 ? 0.013 : 0.0));
+    e.push_back(3.0 * std::sin(0.05 * i) + 0.5);
+  }
+  for (double from : {-1.0, 2.0, 7.5}) {
+    RunningRms r(from);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      r.add(t[i], e[i]);
+      if (i == 100) r.add(t[i], 1000.0);        // the same stamp again
+      if (i == 200) r.add(t[i] - 1.0, 1000.0);  // a late one
+    }
+    EXPECT_NEAR(r.value(), rms(t, e, from), 1e-12) << from;
+  }
+  RunningRms empty(5.0);
+  empty.add(1.0, 2.0);
+  EXPECT_TRUE(std::isnan(empty.value()));
+  RunningRms one;
+  one.add(1.0, -2.0);
+  EXPECT_DOUBLE_EQ(one.value(), 2.0);
+}
+
 TEST(SignalMetrics, IntegralOfAConstantRate)
 {
   const auto t = times(40.0, 0.02);

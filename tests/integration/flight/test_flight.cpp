@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "curvetrack_msgs/Policy.h"
+#include "curvetrack_msgs/VehicleState.h"
 #include "flight_observer.hpp"
 
 using curvetrack::test::bin;
@@ -353,4 +354,71 @@ TEST(Flight, EstimatorLossGivesTheSafeCommandWithinTheTimeout)
   stop(sim);
   stop(ctrl);
   stop(plan);
+}
+
+// The controller's safe-mode messages alternate: "state older than ..." when the states stop,
+// "state is back" once a usable state ends the safe command, never twice in a row (an estimator
+// state marked FAILED is answered with the safe command and does not end it).
+TEST(Flight, SafeModeMessagesComeOncePerRoundWhenUnusableStatesComeBetween)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller");
+  Observer obs;
+  auto plan = planner();
+  // Realtime on the wall clock; the test is the estimator.
+  auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "-p", "kind:=bs", "-p", "state_timeout:=0.3"});
+  auto state_pub = obs.node().create_publisher<curvetrack_msgs::msg::VehicleState>(
+      "/uav1/state", curvetrack::dds::QosPreset::reliable_durable(10));
+  ASSERT_TRUE(state_pub->wait_for_subscribers(1, 20s)) << ctrl->describe();
+  auto publish_states = [&](std::uint8_t status, int n) {
+    for (int i = 0; i < n; ++i) {
+      curvetrack_msgs::msg::VehicleState s;
+      // The controller's wall clock is the steady clock (one per host).
+      const auto now_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch());
+      curvetrack::time::to_idl(now_ns.count(), s.header().stamp());
+      s.header().frame_id("enu");
+      s.x(10.0);
+      s.y(5.0);
+      s.v(19.0);
+      s.status(status);
+      state_pub->publish(s);
+      std::this_thread::sleep_for(20ms);
+    }
+  };
+  auto commands = [&](bool safe) {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    return std::count_if(obs.commands_.begin(), obs.commands_.end(), [&](const auto& c) { return c.safe == safe; });
+  };
+  for (int round = 0; round < 2; ++round) {
+    publish_states(0, 25);  // OK states: tracking
+    ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && !obs.commands_.back().safe; }, 20s))
+        << ctrl->describe();
+    const auto safe_before = commands(true);
+    // The states stop: the watchdog's safe command.
+    ASSERT_TRUE(obs.wait(
+        [&] {
+          return std::count_if(obs.commands_.begin(), obs.commands_.end(), [](const auto& c) { return c.safe; }) >
+                     safe_before &&
+                 obs.commands_.back().controller == "safe";
+        },
+        20s))
+        << ctrl->describe();
+    publish_states(3, 10);  // FAILED: answered with the safe command, still safe
+    ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().controller == "failed"; }, 20s))
+        << ctrl->describe();
+  }
+  publish_states(0, 10);
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && !obs.commands_.back().safe; }, 20s)) << ctrl->describe();
+  ctrl->signal(SIGTERM);
+  ctrl->wait_for_exit(10s);
+  stop(plan);
+  // One message each per round: the warning (stderr) when the states stop, the info (stdout) when
+  // tracking resumes — not also after the FAILED states, which keep the safe command.
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(ctrl->errors(), "safe command u_v"), 2) << ctrl->describe();
+  EXPECT_EQ(count(ctrl->output(), "state is back"), 2) << ctrl->describe();
 }

@@ -385,6 +385,70 @@ TEST_F(Tools, ListAndInfoShowDiscoveredEndpoints)
   EXPECT_EQ(missing->wait_for_exit(20s), std::optional<int>(1)) << missing->describe();
 }
 
+TEST_F(Tools, HzCountsOnlyNewSamplesNotTheHistoryOfADurableTopic)
+{
+  // Ten samples of a durable (transient_local, depth 10) topic, then silence: hz must not count
+  // the history it is sent on matching (it reported ~60 Hz with min 0.000 s that way).
+  auto probe = start("curvetrack-dds-probe", {"talk", "--types", "VehicleState", "--qos", "durable", "--ns", "/hzt",
+                                              "--count", "10", "--stay"});
+  ASSERT_TRUE(probe->wait_for_output("done", 20s)) << probe->describe();
+  auto hz = start("curvetrack-topic", {"hz", "/hzt/VehicleState", "--timeout", "3"});
+  ASSERT_EQ(hz->wait_for_exit(30s), std::optional<int>(1)) << hz->describe();
+  EXPECT_NE(hz->errors().find("no message on /hzt/VehicleState within 3 s"), std::string::npos) << hz->describe();
+  EXPECT_EQ(hz->output().find("average rate"), std::string::npos) << hz->describe();
+  // echo still takes the history (as ros2 topic echo on a durable topic).
+  auto echo = start("curvetrack-topic", {"echo", "/hzt/VehicleState", "--once", "--timeout", "10"});
+  EXPECT_EQ(echo->wait_for_exit(30s), std::optional<int>(0)) << echo->describe();
+}
+
+TEST_F(Tools, InfoCountsAPublisherDiscoveredAfterTheSubscriber)
+{
+  // A subscriber from the start, its publisher 1.5 s later: info (which used to stop 0.5 s after
+  // it first knew the topic) must count both, as list does.
+  auto listener = start("curvetrack-dds-probe", {"listen", "--types", "Path", "--qos", "latched", "--ns", "/inf",
+                                                 "--count", "1000", "--timeout-ms", "60000"});
+  auto info = start("curvetrack-topic", {"info", "/inf/Path", "--spin-time", "8"});
+  ChildProcess late(
+      {"/bin/sh", "-c",
+       "sleep 1.5; exec " + bin("curvetrack-dds-probe") + " talk --types Path --qos latched --ns /inf --stay"});
+  ASSERT_EQ(info->wait_for_exit(30s), std::optional<int>(0)) << info->describe();
+  EXPECT_NE(info->output().find("Publisher count: 1\nSubscription count: 1\n"), std::string::npos) << info->describe();
+}
+
+TEST_F(Tools, EveryToolAndSubcommandHasHelp)
+{
+  const std::vector<std::vector<std::string>> commands = {{"curvetrack-planner"},
+                                                          {"curvetrack-sim"},
+                                                          {"curvetrack-estimator"},
+                                                          {"curvetrack-controller"},
+                                                          {"curvetrack-learner"},
+                                                          {"curvetrack-recorder"},
+                                                          {"curvetrack-recorder", "--recover", "x.mcap"},
+                                                          {"curvetrack-replay"},
+                                                          {"curvetrack-report"},
+                                                          {"curvetrack-mcap-info"},
+                                                          {"curvetrack-topic"},
+                                                          {"curvetrack-topic", "list"},
+                                                          {"curvetrack-topic", "echo"},
+                                                          {"curvetrack-topic", "hz"},
+                                                          {"curvetrack-topic", "info"},
+                                                          {"curvetrack-offline"},
+                                                          {"curvetrack-offline", "episode"},
+                                                          {"curvetrack-offline", "train"},
+                                                          {"curvetrack-offline", "evaluate"},
+                                                          {"curvetrack-launch"},
+                                                          {"curvetrack-dds-probe"},
+                                                          {"curvetrack-scripted-commander"}};
+  for (const auto& command : commands) {
+    std::vector<std::string> args(command.begin() + 1, command.end());
+    args.push_back("--help");
+    auto p = start(command.front(), args);
+    const auto rc = p->wait_for_exit(20s);
+    EXPECT_EQ(rc, std::optional<int>(0)) << p->describe();
+    EXPECT_NE(p->output().find("usage"), std::string::npos) << p->describe();
+  }
+}
+
 TEST_F(Tools, BadArgumentsExitWithCode2)
 {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {

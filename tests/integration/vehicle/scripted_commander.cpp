@@ -12,6 +12,7 @@
 //   --clip-steps K, the commands for steps N .. N+K-1 (realtime: the sim samples the latest command,
 //   so a single one can be superseded before a step uses it).
 // --constant: u = (19, 0) always (the trivial responder of the benchmark).
+// --airspeed V: u = (V, 0) always (e.g. below stall: the vehicle sinks to the ground).
 // Prints "commander: ready" once its state reader matched and its command writer exists, and at
 // exit the last `diagnostics` of the sim ("commander: sim diagnostics level L name=value ...").
 #include <atomic>
@@ -49,6 +50,7 @@ struct Options {
   long clip_at_step = -1;
   long clip_steps = 1;
   bool constant = false;
+  double airspeed = 0.0;  // > 0: u = (airspeed, 0)
 };
 
 [[noreturn]] void usage(const std::string& why)
@@ -66,6 +68,13 @@ Options parse(int argc, char** argv)
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
+    if (a == "--help" || a == "-h") {
+      std::cout
+          << "usage: curvetrack-scripted-commander [--ns NS] [--truth-csv FILE] [--state-csv FILE] "
+             "[--bad-sim-commands]\n"
+             "       [--clip-at-step N] [--clip-steps K] [--constant] [--airspeed V]   (see the source's header)\n";
+      std::exit(0);
+    }
     if (a == "--ns") o.ns = value();
     else if (a == "--truth-csv") o.truth_csv = value();
     else if (a == "--state-csv") o.state_csv = value();
@@ -73,6 +82,8 @@ Options parse(int argc, char** argv)
     else if (a == "--clip-at-step") o.clip_at_step = std::stol(value());
     else if (a == "--clip-steps") o.clip_steps = std::stol(value());
     else if (a == "--constant") o.constant = true;
+    else if (a == "--airspeed")
+      o.airspeed = std::stod(value());
     else usage("unknown argument '" + a + "'");
   }
   return o;
@@ -84,7 +95,7 @@ class Commander {
   {
     if (!o_.truth_csv.empty()) {
       truth_file_.open(o_.truth_csv);
-      truth_file_ << "stamp_ns,step,episode,x,y,z,psi,airspeed,vx,vy,yaw_rate,wind_x,wind_y,u_v,u_w,clipped\n";
+      truth_file_ << "stamp_ns,step,episode,x,y,z,psi,airspeed,vx,vy,yaw_rate,wind_x,wind_y,u_v,u_w,clipped,crashed\n";
       truth_sub_ = node_.create_subscription<msg::SimTruth>(
           "sim/truth", dds::QosPreset::sensor(), [this](const msg::SimTruth& m, const dds::MessageInfo&) { on_truth(m); });
     }
@@ -101,8 +112,11 @@ class Commander {
           std::lock_guard<std::mutex> lock(mutex_);
           if (m.service() == "sim") sim_diagnostics_ = m;
         });
+    // Volatile: only live states (a durable writer's history, delivered on matching, would run
+    // the script's first steps in a burst; the sim's start-up wait covers the lockstep race).
     state_sub_ = node_.create_subscription<msg::VehicleState>(
-        "state", dds::QosPreset::reliable_durable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) { on_state(m); });
+        "state", dds::QosPreset::reliable(10),
+        [this](const msg::VehicleState& m, const dds::MessageInfo&) { on_state(m); });
   }
 
   void start()
@@ -140,11 +154,12 @@ class Commander {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     char line[512];
-    std::snprintf(line, sizeof line, "%lld,%llu,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu\n",
+    std::snprintf(line, sizeof line,
+                  "%lld,%llu,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%d\n",
                   static_cast<long long>(dds::from_time_msg(m.header().stamp())),
                   static_cast<unsigned long long>(m.step()), m.episode(), m.x(), m.y(), m.z(), m.psi(), m.airspeed(),
                   m.vx(), m.vy(), m.yaw_rate(), m.wind_x(), m.wind_y(), m.u_v(), m.u_w(),
-                  static_cast<unsigned long long>(m.clipped_commands()));
+                  static_cast<unsigned long long>(m.clipped_commands()), m.crashed() ? 1 : 0);
     truth_file_ << line;
   }
 
@@ -186,8 +201,8 @@ class Commander {
     c.header().stamp(dds::to_time_msg(t));
     c.state_stamp(dds::to_time_msg(t));
     // (19, 0) at s = 0: a startup timeout (the sim holds the start command) changes nothing.
-    c.u_v(o_.constant ? 19.0 : 19.0 + 2.0 * std::sin(0.3 * s));
-    c.u_w(o_.constant ? 0.0 : 0.15 * std::sin(0.25 * s));
+    c.u_v(o_.airspeed > 0.0 ? o_.airspeed : o_.constant ? 19.0 : 19.0 + 2.0 * std::sin(0.3 * s));
+    c.u_w(o_.constant || o_.airspeed > 0.0 ? 0.0 : 0.15 * std::sin(0.25 * s));
     if (o_.clip_at_step >= 0 && steps_seen_ >= o_.clip_at_step && steps_seen_ < o_.clip_at_step + o_.clip_steps)
       c.u_v(40.0);
     c.controller("safe");

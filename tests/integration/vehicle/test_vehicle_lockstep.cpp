@@ -276,3 +276,72 @@ TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
   EXPECT_NE(out.find(" resets=1"), std::string::npos) << out;
   EXPECT_TRUE(std::regex_search(sim.output(), std::regex("clipped_commands: [1-9]"))) << sim.output();
 }
+
+TEST(VehicleLockstep, AVehicleThatHitsTheGroundStopsIsReportedAndTheOtherFliesOn)
+{
+  // Two published Aerosondes in one lockstep sim; /uav2 is commanded 3 m/s (its autopilot floor
+  // lowered so the command is flown: it stalls and sinks), /uav1 cruises at 19 m/s.
+  const std::string dir = curvetrack::test::make_temp_dir("curvetrack-crash");
+  ChildProcess uav1(
+      {bin("curvetrack-scripted-commander"), "--ns", "/uav1", "--truth-csv", dir + "/uav1.csv", "--constant"});
+  ChildProcess uav2(
+      {bin("curvetrack-scripted-commander"), "--ns", "/uav2", "--truth-csv", dir + "/uav2.csv", "--airspeed", "3"});
+  // --ns /uav2: the sim's diagnostics go to /uav2/diagnostics, where that commander listens.
+  ChildProcess sim({bin("curvetrack-sim"),
+                    "--ns",
+                    "/uav2",
+                    "-p",
+                    "mode:=lockstep",
+                    "-p",
+                    "model:=fixed_wing",
+                    "-p",
+                    "vehicles:=[/uav1, /uav2]",
+                    "-p",
+                    "initial_poses:=[0, 0, 0, 19, 0, 500, 0, 19]",
+                    "-p",
+                    "publish_state:=true",
+                    "-p",
+                    "publish_sensors:=false",
+                    "-p",
+                    "box.v_min:=2",
+                    "-p",
+                    "fixed_wing.airspeed_min:=2",
+                    "-p",
+                    "floor_altitude:=90",
+                    "-p",
+                    "wait_for_truth_reader:=true",
+                    "-p",
+                    "duration:=60",
+                    "-p",
+                    "summary_file:=" + dir + "/summary.yaml"});
+  ASSERT_EQ(sim.wait_for_exit(120s), std::optional<int>(0)) << sim.describe() << uav1.describe() << uav2.describe();
+  uav1.signal(SIGTERM);
+  uav2.signal(SIGTERM);
+  ASSERT_EQ(uav2.wait_for_exit(10s), std::optional<int>(0)) << uav2.describe();
+  uav1.wait_for_exit(10s);
+  // The crash: an ERROR line naming the vehicle; sim/truth says so on the vehicle's last sample.
+  EXPECT_TRUE(std::regex_search(sim.errors(), std::regex("error: /uav2 crashed at t = [0-9.]+ s"))) << sim.errors();
+  const auto b = read_csv(dir + "/uav2.csv");
+  ASSERT_FALSE(b.empty());
+  EXPECT_EQ(b.rbegin()->second.back(), 1.0) << "the last /uav2 sample is flagged crashed";
+  EXPECT_LE(b.rbegin()->second[5], 90.0) << "z at the crash";
+  std::size_t flagged = 0;
+  for (const auto& [stamp, row] : b) flagged += row.back() == 1.0;
+  EXPECT_EQ(flagged, 1u);
+  // /uav1 flew the whole minute; /uav2 stopped being stepped at its crash.
+  const std::string summary = read_file(dir + "/summary.yaml");
+  const auto a = read_csv(dir + "/uav1.csv");
+  EXPECT_GE(a.rbegin()->first, 59'000'000'000LL) << summary;
+  EXPECT_LT(b.rbegin()->first, 59'000'000'000LL) << summary;
+  const std::size_t uav2_at = summary.find("\"/uav2\":");
+  ASSERT_NE(uav2_at, std::string::npos) << summary;
+  EXPECT_NE(summary.find("crashed: false"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("crashed: true", uav2_at), std::string::npos) << summary;
+  EXPECT_NE(summary.find("crashes: 1", uav2_at), std::string::npos) << summary;
+  EXPECT_TRUE(std::regex_search(sim.output(), std::regex("summary: /uav2: .*CRASHED at t = "))) << sim.output();
+  EXPECT_TRUE(std::regex_search(sim.output(), std::regex("summary: /uav1: .*not crashed"))) << sim.output();
+  // The sim's last diagnostics: ERROR, with the crash counted.
+  const std::string diag = uav2.output();
+  EXPECT_NE(diag.find("sim diagnostics level 2"), std::string::npos) << diag;
+  EXPECT_NE(diag.find(" crashes=1"), std::string::npos) << diag;
+}

@@ -41,6 +41,9 @@ struct FlightSpec {
   bool tracking = true, command = true, path = true, truth = true;
   int second_episode_from = -1;  // sample index where episode 1 starts (-1: one episode)
   bool stamped = true;           // false: every header stamp 0 (only the MCAP log times tell the time)
+  double sink_rate = 0.0;        // truth z = 100 - sink_rate t (altitude_command 100)
+  int crash_at = -1;             // truth sample flagged crashed; nothing is written after it
+  int gap_from = -1, gap_to = -1;  // samples [gap_from, gap_to) of tracking and truth are missing
 };
 
 void write_flight(const std::string& file, const FlightSpec& spec)
@@ -77,11 +80,13 @@ void write_flight(const std::string& file, const FlightSpec& spec)
   const int n = static_cast<int>(spec.duration / kDt);
   std::uint64_t clipped = 0;
   for (int i = 0; i <= n; ++i) {
+    if (spec.crash_at >= 0 && i > spec.crash_at) break;
     const double t = i * kDt;
     const double stamp = spec.stamped ? t : 0.0;
+    const bool in_gap = i >= spec.gap_from && i < spec.gap_to;
     const std::uint32_t episode = spec.second_episode_from >= 0 && i >= spec.second_episode_from ? 1 : 0;
     const double y_e = spec.y0 * std::exp(-t / 4.0) + (i >= 240 && i <= 248 ? 3.0 : 0.0);
-    if (spec.tracking) {
+    if (spec.tracking && !in_gap) {
       msg::TrackingStatus k;
       k.header().stamp(stamp_of(stamp));
       k.path_id(3);
@@ -112,12 +117,15 @@ void write_flight(const std::string& file, const FlightSpec& spec)
       c.episode(episode);
       rec.write<msg::ControlCommandPubSubType>(spec.ns + "/control/command", "curvetrack_msgs::msg::ControlCommand", c, t);
     }
-    if (spec.truth) {
+    if (spec.truth && !in_gap) {
       msg::SimTruth s;
       s.header().stamp(stamp_of(stamp));
       s.episode(episode);
       s.x(19.0 * t);
       s.y(y_e);
+      s.z(100.0 - spec.sink_rate * t);
+      s.altitude_command(100.0);
+      s.crashed(i == spec.crash_at);
       s.u_v(std::min(18.0, std::max(10.0, u_v)));
       s.clipped_commands(clipped);
       rec.write<msg::SimTruthPubSubType>(spec.ns + "/sim/truth", "curvetrack_msgs::msg::SimTruth", s, t);
@@ -350,6 +358,61 @@ TEST_F(ReportTest, UnstampedMessagesFallBackToReceiveTimes)
   EXPECT_NEAR(number(row, "convergence_time_s"), 6.5, 1e-6);
   EXPECT_EQ(number(row, "commands_outside_box"), 3);
   EXPECT_TRUE(contains(read_text(file("out/report.md")), "receive times are used"));
+}
+
+TEST_F(ReportTest, ReportsTheAltitudeAndACrash)
+{
+  FlightSpec spec;
+  spec.sink_rate = 2.0;  // from 100 m down at 2 m/s
+  spec.crash_at = 320;   // t = 40 s, z = 20 m
+  write_flight(file("sinking.mcap"), spec);
+  write_flight(file("level.mcap"), {});
+  const auto r = run_report(
+      {file("sinking.mcap"), file("level.mcap"), "--label", "sinking", "--label", "level", "--out", file("out")});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  auto rows = read_csv(file("out/metrics.csv"));
+  const auto& sink = rows["sinking"];
+  EXPECT_NEAR(number(sink, "min_z_m"), 20.0, 1e-9);
+  // RMS of 2 t over [0, 40] s: 2 x 40 / sqrt(3) (the trapezoid adds (2 x 0.125)^2 / 6 to the mean square).
+  EXPECT_NEAR(number(sink, "altitude_rmse_m"), std::sqrt(6400.0 / 3.0 + 0.0625 / 6.0), 1e-6);
+  EXPECT_EQ(sink.at("crashed"), "true");
+  EXPECT_NEAR(number(sink, "crash_time_s"), 40.0, 1e-9);
+  const auto& level = rows["level"];
+  EXPECT_NEAR(number(level, "min_z_m"), 100.0, 1e-9);
+  EXPECT_NEAR(number(level, "altitude_rmse_m"), 0.0, 1e-12);
+  EXPECT_EQ(level.at("crashed"), "false");
+  const std::string md = read_text(file("out/report.md"));
+  EXPECT_TRUE(contains(md, "| 20.0 | 46.19 | **yes**, at t = 40.0 s |")) << md;
+  EXPECT_TRUE(contains(md, "| 100.0 | 0.00 | no |")) << md;
+  EXPECT_TRUE(contains(md, "CRASHED")) << md;
+  EXPECT_TRUE(contains(md, "](altitude.svg)")) << md;
+  const std::string svg = read_text(file("out/altitude.svg"));
+  EXPECT_TRUE(contains(svg, "sinking (crashed at t = 40.0 s)")) << "the legend says so";
+  EXPECT_TRUE(contains(svg, "commanded altitude"));
+  EXPECT_TRUE(contains(svg, "ground"));
+  // z of both runs, the commanded altitude and the ground line.
+  EXPECT_EQ(polyline_sizes(file("out/altitude.svg")), (std::vector<std::size_t>{321, 481, 2, 2}));
+}
+
+TEST_F(ReportTest, GapsAreCountedPerTopicAndBreakTheFiguresLines)
+{
+  FlightSpec spec;
+  spec.gap_from = 200;  // 25 s to 27.5 s: 20 tracking and truth samples lost
+  spec.gap_to = 220;
+  write_flight(file("gappy.mcap"), spec);
+  const auto r = run_report({file("gappy.mcap"), "--out", file("out")});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  auto row = read_csv(file("out/metrics.csv"))["irl"];
+  EXPECT_EQ(row.at("tracking_gaps"), "1");
+  EXPECT_EQ(row.at("truth_gaps"), "1");
+  EXPECT_EQ(row.at("command_gaps"), "0");
+  const std::string md = read_text(file("out/report.md"));
+  EXPECT_TRUE(contains(md, "/uav1/control/tracking: 1 gaps, about 20 of 481 samples missing")) << md;
+  EXPECT_TRUE(contains(md, "/uav1/sim/truth: 1 gaps, about 20 of 481 samples missing")) << md;
+  // The flown trajectory is two lines (200 + 261 samples), not one across the gap; commands are whole.
+  EXPECT_EQ(polyline_sizes(file("out/trajectories.svg")), (std::vector<std::size_t>{1201, 200, 261}));
+  EXPECT_EQ(polyline_sizes(file("out/tracking_errors.svg")), (std::vector<std::size_t>{200, 261, 2, 2, 200, 261}));
+  EXPECT_EQ(polyline_sizes(file("out/control_inputs.svg")), (std::vector<std::size_t>{481, 2, 2, 481, 2, 2}));
 }
 
 TEST_F(ReportTest, LongRunsGiveSmallFigures)

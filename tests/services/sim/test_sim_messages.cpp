@@ -23,6 +23,10 @@ TEST(SimMessages, TruthAndPerfectStateCarryTheTruthAndTheStamp)
   EXPECT_EQ(m.episode(), 2u);
   EXPECT_EQ(m.x(), 1.5);
   EXPECT_EQ(m.clipped_commands(), 3u);
+  EXPECT_FALSE(m.crashed());
+  const auto crashed = truth_msg(t, 1'020'000'000, 51, 2, 100.0, true);
+  EXPECT_TRUE(crashed.crashed());
+  EXPECT_EQ(crashed.altitude_command(), 100.0);
   const auto s = perfect_state_msg(t, 1'020'000'000);
   EXPECT_EQ(s.v(), 19.0);
   EXPECT_EQ(s.psi_rate(), 0.1);

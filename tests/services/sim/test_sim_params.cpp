@@ -66,6 +66,25 @@ TEST(SimParams, CrossKeyMistakesNameTheKeyAndFile)
   EXPECT_THROW(bad_enum.set("model", std::string("glider"), o), InputError);
 }
 
+TEST(SimParams, TheFloorMustLieBelowTheFlightAltitude)
+{
+  const Origin o{"sim.yaml", 3};
+  ParameterSet p(SimParams::schema());
+  p.set("floor_altitude", 150.0, o);
+  try {
+    SimParams::from(p);
+    FAIL() << "a floor above the altitude was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.yaml:3: floor_altitude"), std::string::npos) << e.what();
+  }
+  ParameterSet q(SimParams::schema());
+  q.set("fixed_wing.airspeed_max", 10.0, o);
+  EXPECT_THROW(SimParams::from(q), InputError);
+  ParameterSet r(SimParams::schema());
+  r.set("recorder_topics", std::vector<std::string>{"/uav1/sim/truth"}, o);
+  EXPECT_THROW(SimParams::from(r), InputError);
+}
+
 TEST(SimParams, TheDeployedParamsFilesLoad)
 {
   for (const char* file : {"sim_kinematic.yaml", "sim_fixed_wing.yaml"}) {

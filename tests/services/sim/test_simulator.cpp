@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "config/params_file.hpp"
 #include "sim/sim.hpp"
 
 using namespace curvetrack::sim;
@@ -297,4 +298,133 @@ TEST(Simulator, LightAirframeVariantHoldsTheHilSpeedRangeThePublishedOneCannot)
   // The published airframe refuses the same command: its autopilot floor keeps it at 16 m/s.
   const auto published = fly_at(0.0, 16.0, 12.0);
   EXPECT_GT(published.airspeed, 15.0);
+}
+
+TEST(Simulator, AVehicleThatReachesTheFloorCrashesStopsAndIsReportedOnceWhileTheOthersGoOn)
+{
+  // Two published Aerosondes; /uav2 is commanded far below stall (its autopilot floor lowered so
+  // the command is flown): it sinks; /uav1 cruises.
+  SimParams p = params(VehicleModel::kFixedWing, {"/uav1", "/uav2"});
+  p.box = curvetrack::InputBox{2.0, 24.0, 0.6};
+  p.airspeed_min = 2.0;
+  p.floor_altitude = 90.0;
+  p.stop_when_all_crashed = false;
+  Simulator sim(p);
+  int crash_reports = 0;
+  double crash_report_z = 0.0;
+  for (int k = 0; k < 3000 && !sim.ground(1).crashed; ++k) {
+    sim.begin_step();
+    sim.set_command(0, 19.0, 0.0);
+    sim.set_command(1, 3.0, 0.0);
+    sim.end_step();
+  }
+  ASSERT_TRUE(sim.ground(1).crashed) << "min z " << sim.ground(1).min_z;
+  const double crash_time = sim.ground(1).crash_time;
+  EXPECT_GT(crash_time, 0.0);
+  EXPECT_LE(sim.ground(1).crash_z, 90.0);
+  EXPECT_EQ(sim.counters(1).crashes, 1u);
+  EXPECT_FALSE(sim.running(1));
+  EXPECT_FALSE(sim.all_crashed());
+  const std::uint64_t steps_at_crash = sim.counters(1).steps;
+  for (int k = 0; k < 100; ++k) {
+    const auto o = sim.begin_step();
+    EXPECT_TRUE(o[0].running);
+    EXPECT_FALSE(o[1].running);  // not stepped, no command awaited
+    if (o[1].crashed_now) {
+      ++crash_reports;
+      crash_report_z = o[1].truth.z;
+    }
+    sim.set_command(0, 19.0, 0.0);
+    sim.end_step();
+  }
+  EXPECT_EQ(crash_reports, 1) << "the crash state goes out once";
+  EXPECT_LE(crash_report_z, 90.0);
+  EXPECT_EQ(sim.counters(1).steps, steps_at_crash);
+  EXPECT_GT(sim.counters(0).steps, steps_at_crash);
+  EXPECT_FALSE(sim.ground(0).crashed);
+  EXPECT_GT(sim.ground(0).min_z, 95.0);
+  EXPECT_LE(sim.ground(1).min_z, 90.0);
+  // A reset flies it again; the crash stays counted.
+  SimCommandData reset;
+  reset.kind = static_cast<std::uint8_t>(CommandKind::kResetPose);
+  reset.episode = 1;
+  reset.x = 0.0;
+  reset.y = 0.0;
+  reset.airspeed = 19.0;
+  ASSERT_EQ(sim.submit(reset, 1), "");
+  const auto o = sim.begin_step();
+  EXPECT_TRUE(o[1].running);
+  EXPECT_FALSE(sim.ground(1).crashed);
+  EXPECT_EQ(sim.counters(1).crashes, 1u);
+  EXPECT_NEAR(o[1].truth.z, 100.0, 1e-9);
+}
+
+TEST(Simulator, AllCrashedIsKnownSoTheRunCanEnd)
+{
+  SimParams p = params(VehicleModel::kFixedWing);
+  p.box = curvetrack::InputBox{2.0, 24.0, 0.6};
+  p.airspeed_min = 2.0;
+  p.floor_altitude = 95.0;
+  Simulator sim(p);
+  for (int k = 0; k < 3000 && !sim.all_crashed(); ++k) {
+    sim.begin_step();
+    sim.set_command(0, 3.0, 0.0);
+    sim.end_step();
+  }
+  EXPECT_TRUE(sim.all_crashed());
+}
+
+TEST(Simulator, CommandsOutsideWhatTheAirframeHoldsAreCountedNotClipped)
+{
+  // The published airframe (airspeed_min 16 m/s) in the HIL box: a 12 m/s command is inside the
+  // box (not clipped) but below what the airframe holds.
+  SimParams p = params(VehicleModel::kFixedWing);
+  p.box = curvetrack::InputBox{10.0, 18.0, 0.6};
+  p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 16.0}};
+  Simulator sim(p);
+  for (int k = 0; k < 10; ++k) {
+    sim.begin_step();
+    sim.set_command(0, k < 4 ? 12.0 : 17.0, 0.0);
+    sim.end_step();
+  }
+  EXPECT_EQ(sim.counters(0).unflyable_commands, 4u);
+  EXPECT_EQ(sim.counters(0).clipped_commands, 0u);
+  EXPECT_NE(sim.first_unflyable().find("12 m/s"), std::string::npos) << sim.first_unflyable();
+  EXPECT_NE(sim.first_unflyable().find("airspeed_min 16"), std::string::npos) << sim.first_unflyable();
+  // The kinematic model flies every airspeed of its box.
+  SimParams k = params(VehicleModel::kKinematic);
+  k.box = curvetrack::InputBox{10.0, 18.0, 0.6};
+  Simulator kinematic(k);
+  kinematic.begin_step();
+  kinematic.set_command(0, 10.0, 0.0);
+  kinematic.end_step();
+  EXPECT_EQ(kinematic.counters(0).unflyable_commands, 0u);
+}
+
+TEST(Simulator, TheShippedHilAirframeHoldsEveryAirspeedOfTheHilBox)
+{
+  // deploy/params/airframe_hil.yaml: 5 kg, airspeed_min 9.5; the box 10..18 m/s. At both ends of
+  // the box the airspeed follows the command and the altitude is held.
+  curvetrack::config::ParameterSet ps(SimParams::schema());
+  curvetrack::config::apply_params_file(std::string(CURVETRACK_SOURCE_DIR) + "/deploy/params/sim_fixed_wing.yaml",
+                                        "/sim", ps);
+  curvetrack::config::apply_params_file(std::string(CURVETRACK_SOURCE_DIR) + "/deploy/params/airframe_hil.yaml", "/sim",
+                                        ps);
+  SimParams p = SimParams::from(ps);
+  p.vehicles = {"/uav1"};
+  p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 15.0}};
+  for (double command : {p.box.v_min, p.box.v_max}) {
+    Simulator sim(p);
+    double lowest = 1e9;
+    curvetrack::aircraft::TruthState last;
+    for (int k = 0; k < 1500; ++k) {  // 30 s
+      last = sim.begin_step()[0].truth;
+      lowest = std::min(lowest, last.z);
+      sim.set_command(0, command, 0.0);
+      sim.end_step();
+    }
+    EXPECT_NEAR(last.airspeed, command, 0.3) << command;
+    EXPECT_GT(lowest, 97.0) << command;
+    EXPECT_EQ(sim.counters(0).unflyable_commands, 0u) << command;
+  }
 }
