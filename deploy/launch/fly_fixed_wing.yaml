@@ -1,25 +1,48 @@
-# Phase 2 shape: one controller on the 6-DOF sim with the estimator, on the HIL path (Table 2,
-# 10 <= u_v <= 18). Ends when the sim reaches its duration (exit_with). Pick the controller with
-# the controller's `kind` (irl, plos, nlgl, bs) and `policy_file` parameters below.
-#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml
+# One flight of phase 2's shape: a controller on the 6-DOF sim with the estimator, on the HIL path
+# (Table 2, v_d = 15 m/s from deploy/paths/hil.yaml) in the HIL box 10 <= u_v <= 18 m/s,
+# |u_w| <= 0.6 rad/s, with the airframe that can hold it (both: deploy/params/airframe_hil.yaml,
+# as the paper experiment flies). Ends when the sim reaches `duration` (exit_with), or when the
+# vehicle crashes; the last lines are the sim's flight summary.
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml                 # irl, the shipped policy
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml kind:=plos      # or nlgl, bs
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml policy:=my_policy.yaml duration:=60
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml record:=run.mcap  # recorded from step 0
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml --help          # the arguments
+arguments:
+  kind: {default: irl, choices: [irl, plos, nlgl, bs], doc: "controller law"}
+  policy: {default: "$(repo)/deploy/policies/default.yaml", doc: "kind irl: the policy flown (\"\" = the LQR initial policy)"}
+  duration: {default: 120.0, doc: "sim seconds to fly"}
+  heading_source: {default: heading, choices: [heading, course], doc: "angle of the tracking error (course: ground velocity, for wind)"}
+  record: {default: "", doc: "an MCAP file to record the flight to (relative: to the working directory); the sim waits for the recorder"}
 grace_period: 5.0
 services:
   - name: planner
     executable: curvetrack-planner
     namespace: /uav1
-    params_files: [../params/planner_hil.yaml]
+    params_files: [$(repo)/deploy/params/planner_hil.yaml, $(repo)/deploy/params/airframe_hil.yaml]
   - name: estimator
     executable: curvetrack-estimator
     namespace: /uav1
-    params_files: [../params/estimator.yaml]
-  - name: controller
+    params_files: [$(repo)/deploy/params/estimator.yaml]
+  - name: controller               # irl: flies `policy`
+    if: $(arg kind) == irl
     executable: curvetrack-controller
     namespace: /uav1
-    params_files: [../params/controller.yaml]
-    parameters: {kind: irl}
+    params_files: [$(repo)/deploy/params/controller.yaml]
+    parameters: {kind: irl, policy_file: "$(arg policy)", heading_source: $(arg heading_source)}
+  - name: controller               # the baselines fly no policy
+    unless: $(arg kind) == irl
+    executable: curvetrack-controller
+    namespace: /uav1
+    params_files: [$(repo)/deploy/params/controller.yaml]
+    parameters: {kind: $(arg kind), heading_source: $(arg heading_source)}
+  - name: recorder                 # everything of /uav1 but the IRL samples; stopped last, the file closed
+    if: $(arg record) != ''
+    executable: curvetrack-recorder
+    args: [--output, "$(arg record)", --namespaces, /uav1, --deny, /uav1/learning/samples]
   - name: sim
     executable: curvetrack-sim
     namespace: /uav1
-    params_files: [../params/sim_fixed_wing.yaml]
-    parameters: {box.v_min: 10.0, box.v_max: 18.0, initial_poses: [0.0, 0.0, 0.0, 15.0]}
+    params_files: [$(repo)/deploy/params/sim_fixed_wing.yaml, $(repo)/deploy/params/airframe_hil.yaml]
+    parameters: {duration: $(arg duration), initial_poses: [0.0, 0.0, 0.0, 15.0], wait_for_recorder: "$(if $(arg record) recorder)"}
     exit_with: true

@@ -1,11 +1,12 @@
 # curvetrack-controller (onboard). kind: irl | plos | nlgl | bs.
 # irl flies policy_file from the start (version 0) and applies newer learning/policy versions;
-# without policy_file it starts from the LQR initial policy of `basis`.
+# without policy_file it starts from the LQR initial policy of `basis`. The baselines fly no
+# policy: give policy_file only with kind irl (deploy/launch/fly_fixed_wing.yaml does, from its
+# `policy` argument, default deploy/policies/default.yaml).
 controller:
   ros__parameters:
     use_sim_time: true
     kind: irl
-    policy_file: ../policies/default.yaml
     basis: trig9
     basis_params: [50.0]
     sample_interval: 0.1       # IRL interval T [s]

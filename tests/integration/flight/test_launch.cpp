@@ -6,7 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 
+#include "mcap/indexed_reader.hpp"
 #include "support/process.hpp"
 
 using curvetrack::test::bin;
@@ -149,4 +152,153 @@ TEST(Launch, DryRunPrintsTheCommandsAndStartsNothing)
             std::string::npos)
       << p->output();
   EXPECT_FALSE(std::filesystem::exists(marker));
+}
+
+TEST(Launch, DeclaredArgumentsAreSetOnTheCommandLineAndListedByHelp)
+{
+  LaunchDir d;
+  const std::string file = d.write(
+      "args.yaml",
+      "arguments:\n"
+      "  kind: {default: irl, choices: [irl, plos, nlgl, bs], doc: controller law}\n"
+      "  policy: {default: \"$(repo)/deploy/policies/default.yaml\", doc: the policy}\n"
+      "  rate: {default: 50, doc: a number}\n"
+      "  out: {doc: required}\n"
+      "  home: {default: \"$(env CURVETRACK_NO_SUCH_VARIABLE fallback)\"}\n"
+      "grace_period: $(arg rate)\n"
+      "services:\n"
+      "  - name: one\n    if: $(arg kind) == irl\n    executable: /bin/true\n"
+      "    parameters: {kind: $(arg kind), policy_file: \"$(arg policy)\", rate: $(arg rate), home: $(arg home)}\n"
+      "    args: [$(arg out)]\n"
+      "  - name: one\n    unless: $(arg kind) == irl\n    executable: /bin/true\n"
+      "    parameters: {kind: $(arg kind), policy_file: \"\"}\n");
+  const std::string repo = std::filesystem::canonical(CURVETRACK_SOURCE_DIR).string();
+  {
+    auto p = launch({file, "--help"});
+    ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
+    const std::string out = p->output();
+    EXPECT_NE(out.find("kind    controller law (default irl; one of irl, plos, nlgl, bs)"), std::string::npos) << out;
+    EXPECT_NE(out.find("policy  the policy (default " + repo + "/deploy/policies/default.yaml)"), std::string::npos)
+        << out;
+    EXPECT_NE(out.find("out     required (required)"), std::string::npos) << out;
+  }
+  {
+    auto p = launch({"--dry-run", file, "out:=/tmp/x"});
+    ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
+    EXPECT_NE(p->output().find("one: /bin/true -p kind:=irl -p policy_file:=" + repo +
+                               "/deploy/policies/default.yaml -p rate:=50 "
+                               "-p home:=fallback /tmp/x"),
+              std::string::npos)
+        << p->output();
+  }
+  {
+    // The other service with kind:=bs; an empty string is passed as one.
+    auto p = launch({"--dry-run", file, "kind:=bs", "out:=/tmp/x"});
+    ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
+    EXPECT_NE(p->output().find("one: /bin/true -p kind:=bs -p 'policy_file:=\"\"'"), std::string::npos) << p->output();
+    EXPECT_EQ(p->output().find("rate:=50"), std::string::npos) << p->output();
+  }
+  struct Bad {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Bad> bad{
+      {{file, "knd:=bs", "out:=x"}, "declares no argument 'knd' (did you mean 'kind'?)"},
+      {{file, "kind:=pid", "out:=x"}, "kind: 'pid' is not one of irl, plos, nlgl, bs"},
+      {{file}, "needs the argument out:=VALUE"},
+      {{file, "kind=bs", "out:=x"}, "expected NAME:=VALUE (write kind:=bs)"},
+      {{file, "out:=x", "out:=y"}, "out: given twice"},
+  };
+  for (const auto& b : bad) {
+    auto p = launch(b.args);
+    EXPECT_EQ(p->wait_for_exit(20s), std::optional<int>(2)) << p->describe();
+    EXPECT_NE(p->errors().find(b.expect), std::string::npos) << p->errors();
+  }
+}
+
+TEST(Launch, ACopiedLaunchFileStillFindsItsFilesAndALinkedOneResolvesAtItsTarget)
+{
+  LaunchDir d;
+  const std::string repo = std::filesystem::canonical(CURVETRACK_SOURCE_DIR).string();
+  // A copy of the shipped example, elsewhere: its files are anchored at $(repo).
+  std::filesystem::copy_file(repo + "/deploy/launch/fly_fixed_wing.yaml", d.dir + "/my_flight.yaml");
+  auto copy = launch({"--dry-run", d.dir + "/my_flight.yaml", "kind:=nlgl"});
+  ASSERT_EQ(copy->wait_for_exit(20s), std::optional<int>(0)) << copy->describe();
+  EXPECT_NE(copy->output().find("--params-file " + repo + "/deploy/params/airframe_hil.yaml"), std::string::npos)
+      << copy->output();
+  // Relative files are relative to the launch file's real folder: a symbolic link elsewhere works.
+  std::filesystem::create_directories(d.dir + "/real/params");
+  d.write("real/params/p.yaml", "x:\n  ros__parameters: {}\n");
+  d.write("real/launch.yaml",
+          "services:\n  - name: one\n    executable: /bin/true\n    params_files: [params/p.yaml]\n");
+  std::filesystem::create_directories(d.dir + "/elsewhere");
+  std::filesystem::create_symlink(d.dir + "/real/launch.yaml", d.dir + "/elsewhere/link.yaml");
+  auto link = launch({"--dry-run", d.dir + "/elsewhere/link.yaml"});
+  ASSERT_EQ(link->wait_for_exit(20s), std::optional<int>(0)) << link->describe();
+  EXPECT_NE(link->output().find("--params-file " + std::filesystem::canonical(d.dir).string() + "/real/params/p.yaml"),
+            std::string::npos)
+      << link->output();
+}
+
+TEST(Launch, SelfPrefixedLinesAreNotPrefixedTwiceAndSummariesComeLast)
+{
+  LaunchDir d;
+  const std::string file =
+      d.write("launch.yaml",
+              "services:\n"
+              "  - name: recorder\n    executable: /bin/sh\n"
+              "    args: [-c, 'echo \"[recorder] writing x\"; echo \"tool: summary: all good\"; sleep 0.3']\n"
+              "    exit_with: true\n");
+  auto p = launch({file});
+  ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
+  const std::string out = p->output();
+  EXPECT_NE(out.find("[recorder] writing x\n"), std::string::npos) << out;
+  EXPECT_EQ(out.find("[recorder] [recorder]"), std::string::npos) << out;
+  const std::string last = "[launch] summary (recorder): all good\n";
+  ASSERT_GE(out.size(), last.size());
+  EXPECT_EQ(out.substr(out.size() - last.size()), last) << out;
+}
+
+// The example flight with each documented override: every controller kind flies, and the run
+// ends with the sim's one-line summary.
+TEST(Launch, TheExampleFlightFliesEveryKindAndEndsWithItsSummary)
+{
+  for (const char* exe : {"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim"})
+    if (::access(bin(exe).c_str(), X_OK) != 0) GTEST_SKIP() << exe << " is not built";
+  const std::string example = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/launch/fly_fixed_wing.yaml";
+  const std::vector<std::vector<std::string>> overrides{{},           {"kind:=plos"}, {"kind:=nlgl"},
+                                                        {"kind:=bs"}, {"policy:="},   {"heading_source:=course"}};
+  const std::regex summary(
+      R"(\[launch\] summary \(sim\): /uav1: 150 steps \(3\.0 s\), y_e RMSE [0-9.]+ m \([0-9.a-z/ ]+ after 20 s\), )"
+      R"(min z [0-9.]+ m, 0 commands outside the box, not crashed\n$)");
+  for (const auto& o : overrides) {
+    std::vector<std::string> args{example, "duration:=3"};
+    args.insert(args.end(), o.begin(), o.end());
+    auto p = launch(args);
+    const auto rc = p->wait_for_exit(60s);
+    const std::string what = o.empty() ? "(defaults)" : o.front();
+    ASSERT_EQ(rc, std::optional<int>(0)) << what << "\n" << p->describe();
+    EXPECT_TRUE(std::regex_search(p->output(), summary)) << what << "\n" << p->output();
+    EXPECT_EQ(p->errors().find("error"), std::string::npos) << what << "\n" << p->errors();
+  }
+}
+
+TEST(Launch, TheExampleFlightRecordsFromItsFirstStep)
+{
+  for (const char* exe :
+       {"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim", "curvetrack-recorder"})
+    if (::access(bin(exe).c_str(), X_OK) != 0) GTEST_SKIP() << exe << " is not built";
+  LaunchDir d;
+  const std::string file = d.dir + "/flight.mcap";
+  auto p = launch(
+      {std::string(CURVETRACK_SOURCE_DIR) + "/deploy/launch/fly_fixed_wing.yaml", "duration:=3", "record:=" + file});
+  ASSERT_EQ(p->wait_for_exit(60s), std::optional<int>(0)) << p->describe();
+  std::map<std::string, std::size_t> count;
+  curvetrack::mcap::IndexedReader reader(file);
+  reader.for_each_message(
+      [&](const curvetrack::mcap::Message&, const curvetrack::mcap::Channel& c) { ++count[c.topic]; });
+  EXPECT_EQ(count["/uav1/sim/truth"], 150u) << p->output();
+  EXPECT_EQ(count["/uav1/state"], 150u);
+  EXPECT_EQ(count["/uav1/mission/path"], 1u);
+  EXPECT_EQ(count["/uav1/learning/samples"], 0u);
 }
