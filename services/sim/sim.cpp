@@ -152,8 +152,10 @@ const GroundState& Simulator::ground(std::size_t i) const { return vehicles_.at(
 
 bool Simulator::all_crashed() const
 {
+  // Not before the crash is out: the step after it publishes the crashed truth (a run that ended
+  // at the crash step never said so on sim/truth).
   for (const auto& v : vehicles_)
-    if (!v->ground.crashed) return false;
+    if (!v->ground.crashed || v->crash_pending) return false;
   return !vehicles_.empty();
 }
 std::uint32_t Simulator::episode(std::size_t i) const { return vehicles_.at(i)->episode; }

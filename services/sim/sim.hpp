@@ -111,6 +111,7 @@ class Simulator {
   const GroundState& ground(std::size_t vehicle) const;
   // The altitude the vehicle holds (every reset starts level at params().altitude).
   double altitude_command() const { return params_.altitude; }
+  // Every vehicle crashed and its crash was reported (by the begin_step() after it).
   bool all_crashed() const;
   VehicleCounters& counters(std::size_t vehicle);
   const VehicleCounters& counters(std::size_t vehicle) const;

@@ -366,11 +366,18 @@ TEST(Simulator, AllCrashedIsKnownSoTheRunCanEnd)
   p.airspeed_min = 2.0;
   p.floor_altitude = 95.0;
   Simulator sim(p);
-  for (int k = 0; k < 3000 && !sim.all_crashed(); ++k) {
+  int k = 0;
+  for (; k < 3000 && !sim.ground(0).crashed; ++k) {
     sim.begin_step();
     sim.set_command(0, 3.0, 0.0);
     sim.end_step();
   }
+  ASSERT_TRUE(sim.ground(0).crashed);
+  // Not yet: the crash has not been published (the run must not end before sim/truth says so).
+  EXPECT_FALSE(sim.all_crashed());
+  const auto o = sim.begin_step();
+  EXPECT_TRUE(o[0].crashed_now);
+  EXPECT_FALSE(o[0].running);
   EXPECT_TRUE(sim.all_crashed());
 }
 
