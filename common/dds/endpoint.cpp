@@ -85,6 +85,18 @@ bool ReaderEndpoint::take_untyped(void* data, MessageInfo* info)
   return false;
 }
 
+void ReaderEndpoint::reject_exception(const char* where) noexcept
+{
+  rejected_.fetch_add(1);
+  std::string why = "unknown exception";
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    why = e.what();
+  } catch (...) {}
+  node_->rejections()->reject(topic_name_, std::string("exception in ") + where, why);
+}
+
 bool ReaderEndpoint::wait_for_data(std::chrono::milliseconds timeout)
 {
   eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),
@@ -190,7 +202,12 @@ class ReaderEndpoint::Listener : public detail::StatusReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!alive_ || !on_data_) return;
     reader_.store(reader);  // may come before create_datareader() has returned it
-    on_data_();
+    try {
+      on_data_();  // guards each sample itself (Subscription<Msg>::drain); this is the last net
+    } catch (...) {
+      service::log::error_once("dds:on_data:" + topic_name(),
+                               "an exception escaped the data handler of " + topic_name());
+    }
   }
 
   // After this returns, on_data_ is never called again.

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dds/qos.hpp"
+#include "dds/sample_rejections.hpp"
 
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -123,6 +124,8 @@ class ReaderEndpoint : public EndpointBase {
     return status_->wait_for_matched(n, timeout);
   }
   uint64_t received_count() const { return received_.load(); }
+  // Samples of this reader dropped because handing them over threw (see reject_exception).
+  uint64_t rejected_count() const { return rejected_.load(); }
 
  protected:
   // Creates the DDS reader. on_data (may be empty) runs on the middleware's listener thread
@@ -134,6 +137,10 @@ class ReaderEndpoint : public EndpointBase {
   // Blocks until a sample is waiting or the timeout passes.
   bool wait_for_data(std::chrono::milliseconds timeout);
   void count_received() { received_.fetch_add(1); }
+  // The guard of every callback: the sample whose hand-over (where: "take" or "callback") threw
+  // the current exception is dropped, counted here and in the node's SampleRejections, and
+  // logged once. Call only from a catch block; never throws.
+  void reject_exception(const char* where) noexcept;
 
  private:
   class Listener;
@@ -143,6 +150,7 @@ class ReaderEndpoint : public EndpointBase {
   // create_datareader() has returned the reader, and the callback takes from that reader.
   std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
   std::atomic<uint64_t> received_{0};
+  std::atomic<uint64_t> rejected_{0};
 };
 
 }  // namespace curvetrack::dds

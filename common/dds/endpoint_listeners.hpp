@@ -39,6 +39,7 @@ class StatusReaderListener : public eprosima::fastdds::dds::DataReaderListener {
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
   void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
                                      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& s) override;
+  const std::string& topic_name() const { return topic_; }
 
  private:
   std::shared_ptr<EndpointStatus> status_;

@@ -116,4 +116,17 @@ std::string Node::resolve_topic_name(const std::string& name) const
 
 fdds::DomainParticipant* Node::participant() const { return core_->participant(); }
 
+std::shared_ptr<SampleRejections> Node::rejections() const { return core_->rejections(); }
+
+void Node::reject_sample(const std::string& topic, const std::string& field, const std::string& why) const noexcept
+{
+  std::string resolved = topic;
+  try {
+    resolved = resolve_topic_name(topic);
+  } catch (...) {
+    // Counted under the name as given.
+  }
+  core_->rejections()->reject(resolved, field, why);
+}
+
 }  // namespace curvetrack::dds

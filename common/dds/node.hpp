@@ -9,6 +9,7 @@
 
 #include "dds/message_types.hpp"
 #include "dds/publisher.hpp"
+#include "dds/sample_rejections.hpp"
 #include "dds/subscription.hpp"
 
 namespace curvetrack::dds {
@@ -63,6 +64,13 @@ class Node {
   {
     return create_subscription<Msg>(topic, qos, typename Subscription<Msg>::Callback{});
   }
+
+  // The samples this node's subscriptions refused, per resolved topic name (what diagnostics
+  // publishes as rejected_samples). Shared: it may outlive the node.
+  std::shared_ptr<SampleRejections> rejections() const;
+  // A service's own check refused a sample of topic (relative names are resolved against this
+  // node): counts it and logs once per topic and field. Never throws.
+  void reject_sample(const std::string& topic, const std::string& field, const std::string& why) const noexcept;
 
   // For tools that need the raw participant (topic CLI, recorder): use with care.
   eprosima::fastdds::dds::DomainParticipant* participant() const;

@@ -8,6 +8,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -26,6 +27,7 @@ class NodeCore {
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const std::shared_ptr<SampleRejections>& rejections() const { return rejections_; }
 
   // The DDS topic for a resolved ROS name ("/uav1/state" -> "rt/uav1/state"), created on first
   // use with its type registered. Throws std::runtime_error if the name is taken by another type.
@@ -38,6 +40,7 @@ class NodeCore {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::set<std::string> registered_types_;
+  std::shared_ptr<SampleRejections> rejections_ = std::make_shared<SampleRejections>();
 };
 
 }  // namespace curvetrack::dds

@@ -138,8 +138,12 @@ fdds::DataWriterQos raw_writer_qos(const QosPreset& qos)
 
 class RawSubscription::Listener : public detail::StatusReaderListener {
  public:
-  Listener(std::shared_ptr<EndpointStatus> status, std::shared_ptr<Counters> counters, std::string topic, Callback cb)
-      : StatusReaderListener(std::move(status), std::move(topic)), counters_(std::move(counters)), callback_(std::move(cb))
+  Listener(std::shared_ptr<EndpointStatus> status, std::shared_ptr<Counters> counters,
+           std::shared_ptr<SampleRejections> rejections, std::string topic, Callback cb)
+      : StatusReaderListener(std::move(status), std::move(topic)),
+        counters_(std::move(counters)),
+        rejections_(std::move(rejections)),
+        callback_(std::move(cb))
   {
   }
 
@@ -158,11 +162,32 @@ class RawSubscription::Listener : public detail::StatusReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!alive_) return;
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&message_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;  // disposals, unregistrations: no data
-      counters_->received.fetch_add(1);
-      if (callback_) callback_(message_, detail::message_info(info));
+    try {
+      while (reader->take_next_sample(&message_, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;  // disposals, unregistrations: no data
+        counters_->received.fetch_add(1);
+        // The guard of every callback (as Subscription<Msg>'s): a sample whose callback throws is
+        // dropped and counted, and the next one is handed over.
+        try {
+          if (callback_) callback_(message_, detail::message_info(info));
+        } catch (...) {
+          reject("callback");
+        }
+      }
+    } catch (...) {
+      reject("take");
     }
+  }
+
+  void reject(const char* where) noexcept
+  {
+    std::string why = "unknown exception";
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      why = e.what();
+    } catch (...) {}
+    rejections_->reject(topic_name(), std::string("exception in ") + where, why);
   }
 
   void stop()
@@ -173,6 +198,7 @@ class RawSubscription::Listener : public detail::StatusReaderListener {
 
  private:
   std::shared_ptr<Counters> counters_;
+  std::shared_ptr<SampleRejections> rejections_;
   Callback callback_;
   std::mutex mutex_;
   bool alive_ = true;
@@ -186,7 +212,7 @@ RawSubscription::RawSubscription(Node& node, const std::string& topic, const std
       counters_(std::make_shared<Counters>()),
       type_name_(type_name)
 {
-  listener_ = std::make_unique<Listener>(status_, counters_, topic_name_, std::move(callback));
+  listener_ = std::make_unique<Listener>(status_, counters_, node_->rejections(), topic_name_, std::move(callback));
   fdds::Topic* t = raw_topic(*node_, topic_name_, type_name_);
   const fdds::StatusMask mask = fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos()
                                 << fdds::StatusMask::data_available() << fdds::StatusMask::sample_lost()

@@ -38,12 +38,26 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
   {
   }
 
-  // Runs on the listener thread (serialised by the base): hand every waiting sample over.
+  // Runs on the listener thread (serialised by the base): hand every waiting sample over. No
+  // sample may take the service down: one whose callback throws is dropped and counted
+  // (reject_exception), and the next is handed over.
   void drain()
   {
     Msg msg;
     MessageInfo info;
-    while (take_untyped(&msg, &info)) this->callback(msg, info);
+    for (;;) {
+      try {
+        if (!take_untyped(&msg, &info)) return;
+      } catch (...) {  // the middleware could not hand it over (e.g. no memory for a huge sequence)
+        reject_exception("take");
+        return;
+      }
+      try {
+        this->callback(msg, info);
+      } catch (...) {
+        reject_exception("callback");
+      }
+    }
   }
 };
 

@@ -1,11 +1,14 @@
 #include "service/diagnostics.hpp"
 
-#include "dds/time_msg.hpp"
+#include "time/time_point.hpp"
 
 namespace curvetrack::service {
 
 Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period)
-    : service_(std::move(service)), node_name_(node.fully_qualified_name()), period_(period)
+    : service_(std::move(service)),
+      node_name_(node.fully_qualified_name()),
+      rejections_(node.rejections()),
+      period_(period)
 {
   pub_ = node.create_publisher<curvetrack_msgs::msg::Diagnostics>("diagnostics", dds::QosPreset::reliable(10));
   if (period_.count() > 0) thread_ = std::thread([this] { run(); });
@@ -43,18 +46,21 @@ curvetrack_msgs::msg::Diagnostics Diagnostics::snapshot()
   std::lock_guard<std::mutex> lock(mutex_);
   curvetrack_msgs::msg::Diagnostics msg;
   const auto now = std::chrono::system_clock::now().time_since_epoch();
-  msg.header().stamp(dds::to_time_msg(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count()));
+  time::to_idl(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count(), msg.header().stamp());
   msg.service(service_);
   msg.node(node_name_);
   msg.level(static_cast<uint8_t>(level_));
   msg.message(message_);
   msg.heartbeat(++heartbeat_);
-  for (auto& [name, value] : counters_) {
+  auto add = [&msg](const std::string& name, int64_t value) {
     curvetrack_msgs::msg::Counter c;
     c.name(name);
-    c.value(value->load());
+    c.value(value);
     msg.counters().push_back(c);
-  }
+  };
+  for (auto& [name, value] : counters_) add(name, value->load());
+  add("rejected_samples", static_cast<int64_t>(rejections_->total()));
+  for (const auto& [topic, n] : rejections_->by_topic()) add("rejected_samples:" + topic, static_cast<int64_t>(n));
   return msg;
 }
 

@@ -1,6 +1,7 @@
 // A service's health on `diagnostics`: level, message, heartbeat and named counters, published
 // at a fixed wall-clock rate from its own thread. Counters are cheap to bump from any thread
-// (control loop, DDS callbacks).
+// (control loop, DDS callbacks). The node's refused samples (dds::SampleRejections) are always
+// among them: `rejected_samples` (all topics) and `rejected_samples:<topic>` per topic.
 #pragma once
 
 #include <atomic>
@@ -41,6 +42,7 @@ class Diagnostics {
 
   std::string service_;
   std::string node_name_;
+  std::shared_ptr<dds::SampleRejections> rejections_;
   std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::Diagnostics>> pub_;
   std::mutex mutex_;
   std::map<std::string, std::unique_ptr<std::atomic<int64_t>>> counters_;

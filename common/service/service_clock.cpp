@@ -1,7 +1,7 @@
 #include "service/service_clock.hpp"
 
+#include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
-#include "dds/time_msg.hpp"
 
 namespace curvetrack::service {
 
@@ -15,8 +15,8 @@ ServiceClock::ServiceClock(dds::Node& node, bool use_sim_time)
     time::SimClock* sim = sim_;
     clock_sub_ = node.create_subscription<curvetrack_msgs::msg::Clock>(
         "/clock", dds::QosPreset::latched(),  // the current time at once on joining
-        [sim](const curvetrack_msgs::msg::Clock& msg, const dds::MessageInfo&) {
-          sim->set_time(dds::from_time_msg(msg.clock()));
+        [sim, &node](const curvetrack_msgs::msg::Clock& msg, const dds::MessageInfo&) {
+          if (dds::accept_stamp(node, "/clock", "clock", msg.clock())) sim->set_time(time::from_idl(msg.clock()));
         });
   }
 }

@@ -50,6 +50,13 @@ std::int64_t from_time_msg(const TimeMsg& msg)
   return static_cast<std::int64_t>(msg.sec) * kNsPerSec + msg.nanosec;
 }
 
+std::string stamp_problem(const TimeMsg& msg)
+{
+  if (msg.nanosec >= kNsPerSec) return "nanosec " + std::to_string(msg.nanosec) + " is not below 1e9";
+  if (msg.sec < 0) return "sec " + std::to_string(msg.sec) + " is before the epoch";
+  return {};
+}
+
 std::int64_t seconds_to_nanoseconds(double seconds)
 {
   const double ns = std::round(seconds * 1e9);

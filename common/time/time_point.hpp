@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 namespace curvetrack::time {
 
@@ -63,6 +64,10 @@ struct TimeMsg {
 TimeMsg to_time_msg(std::int64_t nanoseconds);
 // Throws std::invalid_argument when nanosec >= 1e9.
 std::int64_t from_time_msg(const TimeMsg& msg);
+// Why a received time cannot be used as a stamp, or "" when it can: nanosec must be below 1e9 and
+// the time not before the epoch (sec >= 0; every clock of the system, sim time included, starts at
+// or after it). Check samples from the wire with it before from_time_msg/from_idl.
+std::string stamp_problem(const TimeMsg& msg);
 
 constexpr double to_seconds(std::int64_t nanoseconds) { return static_cast<double>(nanoseconds) * 1e-9; }
 inline double to_seconds(Duration d) { return to_seconds(d.count()); }
@@ -84,6 +89,12 @@ template <class IdlTime>
 std::int64_t from_idl(const IdlTime& in)
 {
   return from_time_msg(TimeMsg{in.sec(), in.nanosec()});
+}
+
+template <class IdlTime>
+std::string idl_stamp_problem(const IdlTime& in)
+{
+  return stamp_problem(TimeMsg{in.sec(), in.nanosec()});
 }
 
 }  // namespace curvetrack::time

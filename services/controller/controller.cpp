@@ -174,8 +174,17 @@ void OnboardController::restart_vtp(double s0, std::int64_t t0_ns)
   if (law_) law_->reset();
 }
 
+bool OnboardController::reject(std::int64_t& counter, std::string field, std::string why)
+{
+  ++counter;
+  last_rejection_ = SampleRejection{std::move(field), std::move(why)};
+  return false;
+}
+
 bool OnboardController::on_episode(const msg::EpisodeStart& m)
 {
+  if (const std::string why = time::idl_stamp_problem(m.header().stamp()); !why.empty())
+    return reject(counters_.rejected_episodes, "header.stamp", why);
   const std::int64_t t_r = time::from_idl(m.header().stamp());
   if (have_episode_ && m.episode() == episode_ && t_r == episode_stamp_ns_) return false;
   if (!path_ || (m.kind() == 1 && m.path_id() != path_id_)) {
@@ -200,7 +209,15 @@ void OnboardController::close_interval(bool count_drop)
   interval_open_ = false;
 }
 
-std::optional<StepOutput> OnboardController::on_state(const msg::VehicleState& m) { return step(m, false); }
+std::optional<StepOutput> OnboardController::on_state(const msg::VehicleState& m)
+{
+  // Checked before anything keeps it (the newest state without a path is kept for later).
+  if (const std::string why = time::idl_stamp_problem(m.header().stamp()); !why.empty()) {
+    reject(counters_.rejected_states, "header.stamp", why);
+    return std::nullopt;
+  }
+  return step(m, false);
+}
 
 std::optional<StepOutput> OnboardController::recompute()
 {
@@ -252,7 +269,8 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   }
   const double heading = params_.heading_source == "course" ? m.course() : m.psi();
   if (!finite(m.x()) || !finite(m.y()) || !finite(heading)) {
-    ++counters_.rejected_states;
+    reject(counters_.rejected_states, params_.heading_source == "course" ? "x, y or course" : "x, y or psi",
+           "not finite");
     return std::nullopt;
   }
   const std::int64_t t_ns = time::from_idl(m.header().stamp());

@@ -62,7 +62,8 @@ struct ControllerCounters {
   std::int64_t policies_applied = 0;
   std::int64_t rejected_policies = 0;
   std::int64_t duplicate_policies = 0;
-  std::int64_t rejected_states = 0;       // non-finite fields
+  std::int64_t rejected_states = 0;       // invalid stamp or non-finite fields
+  std::int64_t rejected_episodes = 0;     // invalid stamp
   std::int64_t old_states = 0;            // not newer than the last, or before the episode start
   std::int64_t unusable_states = 0;       // estimator status INITIALIZING or FAILED: answered with the safe command
   std::int64_t states_without_path = 0;
@@ -72,6 +73,12 @@ struct ControllerCounters {
   std::int64_t dropped_intervals = 0;
   std::int64_t samples = 0;
   std::int64_t episodes = 0;
+};
+
+// Why the last sample was refused: the field and the reason (for the log and the DDS layer's count).
+struct SampleRejection {
+  std::string field;
+  std::string why;
 };
 
 class OnboardController {
@@ -86,8 +93,10 @@ class OnboardController {
   PolicyDecision offer_policy(const curvetrack_msgs::msg::Policy& msg, std::string* why = nullptr);
   // A new episode (duplicates of the current one are ignored). True if the last state processed is
   // already at or after t_r: call recompute() so the sim gets a command tagged with the new episode.
+  // One with an invalid stamp is refused (rejected_episodes, last_rejection()).
   bool on_episode(const curvetrack_msgs::msg::EpisodeStart& msg);
-  // The command for a state (nullopt: no path, non-finite, old, or before the episode start).
+  // The command for a state (nullopt: no path, old, or before the episode start; or refused, counted
+  // as rejected_states with last_rejection(): an invalid stamp or non-finite x, y or heading).
   std::optional<StepOutput> on_state(const curvetrack_msgs::msg::VehicleState& msg);
   // Recomputes for the last state after an episode restart.
   std::optional<StepOutput> recompute();
@@ -105,6 +114,7 @@ class OnboardController {
   const std::optional<PolicyDefinition>& policy() const { return policy_; }
   bool in_safe_mode() const { return safe_mode_; }
   const ControllerCounters& counters() const { return counters_; }
+  const SampleRejection& last_rejection() const { return last_rejection_; }
   const ControllerParams& params() const { return params_; }
 
  private:
@@ -113,6 +123,8 @@ class OnboardController {
   void restart_vtp(double s0, std::int64_t t0_ns);
   void close_interval(bool count_drop);
   curvetrack_msgs::msg::ControlCommand make_safe(std::int64_t now_ns, const char* label = "safe");
+
+  bool reject(std::int64_t& counter, std::string field, std::string why);
 
   ControllerParams params_;
   control::CostWeights cost_;  // baselines' cost rate and the initial policy's cost
@@ -156,6 +168,7 @@ class OnboardController {
   std::uint64_t sequence_ = 0;
 
   ControllerCounters counters_;
+  SampleRejection last_rejection_;
 };
 
 }  // namespace curvetrack::controller

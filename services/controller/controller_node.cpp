@@ -52,9 +52,12 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
   episode_sub_ = node_.create_subscription<msg::EpisodeStart>("sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
     if (!m.vehicle().empty() && m.vehicle() != node_.ns()) return;
     std::lock_guard<std::mutex> lock(mutex_);
+    const std::int64_t rejected_before = logic_.counters().rejected_episodes;
     if (logic_.on_episode(m)) {
       if (auto out = logic_.recompute()) publish(*out);
     }
+    if (logic_.counters().rejected_episodes > rejected_before)
+      node_.reject_sample("sim/episode", logic_.last_rejection().field, logic_.last_rejection().why);
     sync_counters();
   });
   state_sub_ = node_.create_subscription<msg::VehicleState>("state", dds::QosPreset::reliable_durable(10), [this](const msg::VehicleState& m, const dds::MessageInfo&) {
@@ -62,11 +65,11 @@ ControllerNode::ControllerNode(dds::Node& node, bool use_sim_time, OnboardContro
     const bool was_safe = logic_.in_safe_mode();
     const std::int64_t rejected_before = logic_.counters().rejected_states;
     auto out = logic_.on_state(m);
-    if (logic_.counters().rejected_states > rejected_before)
-      service::log::warn_once(
-          "controller:state:non-finite",
-          node_.resolve_topic_name("state") +
-              " sample rejected: non-finite x, y or heading (counted as rejected_states; no command)");
+    if (logic_.counters().rejected_states > rejected_before) {
+      node_.reject_sample("state", logic_.last_rejection().field,
+                          logic_.last_rejection().why + " (also counted as rejected_states; no command)");
+      diagnostics_.counter("rejected_states") = logic_.counters().rejected_states;
+    }
     if (out) {
       publish(*out);
       // Only once safe mode has really ended: an INITIALIZING or FAILED state is answered with the
@@ -103,6 +106,7 @@ void ControllerNode::sync_counters()
   diagnostics_.counter("policies_applied") = c.policies_applied;
   diagnostics_.counter("rejected_policies") = c.rejected_policies;
   diagnostics_.counter("rejected_states") = c.rejected_states;
+  diagnostics_.counter("rejected_episodes") = c.rejected_episodes;
   diagnostics_.counter("old_states") = c.old_states;
   diagnostics_.counter("unusable_states") = c.unusable_states;
   diagnostics_.counter("stale_state") = c.stale_state;

@@ -1,7 +1,7 @@
 #include "estimator/estimator_node.hpp"
 
+#include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
-#include "dds/time_msg.hpp"
 #include "service/log.hpp"
 #include "time/rate.hpp"
 
@@ -10,7 +10,8 @@ namespace curvetrack::estimator {
 namespace msg = curvetrack_msgs::msg;
 
 namespace {
-double seconds(const builtin_interfaces::msg::Time& t) { return static_cast<double>(dds::from_time_msg(t)) * 1e-9; }
+// Callers check the stamp first (dds::accept_stamp): from_idl throws on an invalid one.
+double seconds(const builtin_interfaces::msg::Time& t) { return time::to_seconds(time::from_idl(t)); }
 }  // namespace
 
 estimation::GnssMeasurement from_msg(const msg::Gnss& m)
@@ -52,7 +53,7 @@ estimation::AirspeedMeasurement from_msg(const msg::Airspeed& m)
 msg::VehicleState state_msg(const StateData& s, std::int64_t stamp_ns)
 {
   msg::VehicleState m;
-  m.header().stamp(dds::to_time_msg(stamp_ns));
+  time::to_idl(stamp_ns, m.header().stamp());
   m.header().frame_id("enu");
   m.x(s.x);
   m.y(s.y);
@@ -76,24 +77,28 @@ EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
   // it: in lockstep the sim waits for the answer to exactly that state.
   // keep_all: a lagging recorder is repaired from the history (QosPreset::durable_stream_writer).
   state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::durable_stream_writer());
-  gnss_sub_ = node_.create_subscription<msg::Gnss>("sensors/gnss", dds::QosPreset::sensor(),
-                                                   [this](const msg::Gnss& m, const dds::MessageInfo&) {
-                                                     std::lock_guard<std::mutex> lock(mutex_);
-                                                     estimator_.on_gnss(from_msg(m));
-                                                   });
-  imu_sub_ = node_.create_subscription<msg::Imu>("sensors/imu", dds::QosPreset::sensor(),
-                                                 [this](const msg::Imu& m, const dds::MessageInfo&) {
-                                                   std::lock_guard<std::mutex> lock(mutex_);
-                                                   estimator_.on_imu(from_msg(m));
-                                                 });
-  airspeed_sub_ = node_.create_subscription<msg::Airspeed>("sensors/airspeed", dds::QosPreset::sensor(),
-                                                           [this](const msg::Airspeed& m, const dds::MessageInfo&) {
-                                                             std::lock_guard<std::mutex> lock(mutex_);
-                                                             estimator_.on_airspeed(from_msg(m));
-                                                           });
+  gnss_sub_ = node_.create_subscription<msg::Gnss>(
+      "sensors/gnss", dds::QosPreset::sensor(), [this](const msg::Gnss& m, const dds::MessageInfo&) {
+        if (!dds::accept_stamp(node_, "sensors/gnss", "header.stamp", m.header().stamp())) return;
+        std::lock_guard<std::mutex> lock(mutex_);
+        estimator_.on_gnss(from_msg(m));
+      });
+  imu_sub_ = node_.create_subscription<msg::Imu>(
+      "sensors/imu", dds::QosPreset::sensor(), [this](const msg::Imu& m, const dds::MessageInfo&) {
+        if (!dds::accept_stamp(node_, "sensors/imu", "header.stamp", m.header().stamp())) return;
+        std::lock_guard<std::mutex> lock(mutex_);
+        estimator_.on_imu(from_msg(m));
+      });
+  airspeed_sub_ = node_.create_subscription<msg::Airspeed>(
+      "sensors/airspeed", dds::QosPreset::sensor(), [this](const msg::Airspeed& m, const dds::MessageInfo&) {
+        if (!dds::accept_stamp(node_, "sensors/airspeed", "header.stamp", m.header().stamp())) return;
+        std::lock_guard<std::mutex> lock(mutex_);
+        estimator_.on_airspeed(from_msg(m));
+      });
   if (params_.reset_on_episode) {
     episode_sub_ = node_.create_subscription<msg::EpisodeStart>(
         "sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+          if (!dds::accept_stamp(node_, "sim/episode", "header.stamp", m.header().stamp())) return;
           std::lock_guard<std::mutex> lock(mutex_);
           estimator_.on_episode_start(seconds(m.header().stamp()));
         });

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
 #include "service/log.hpp"
 
@@ -38,15 +39,21 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       if (!first_path_) first_path_ = m;
       wake_.notify_all();
     });
-    io.episode_sub = node_.create_subscription<msg::EpisodeStart>(v + "/sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      scheduler_.on_episode_start(m);
-    });
-    io.sample_sub = node_.create_subscription<msg::IrlSample>(v + "/learning/samples", dds::QosPreset::samples(), [this, v](const msg::IrlSample& m, const dds::MessageInfo&) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      samples_.emplace_back(v, m);
-      wake_.notify_all();
-    });
+    io.episode_sub = node_.create_subscription<msg::EpisodeStart>(
+        v + "/sim/episode", dds::QosPreset::latched(), [this, v](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+          if (!dds::accept_stamp(node_, v + "/sim/episode", "header.stamp", m.header().stamp())) return;
+          std::lock_guard<std::mutex> lock(mutex_);
+          scheduler_.on_episode_start(m);
+        });
+    io.sample_sub = node_.create_subscription<msg::IrlSample>(
+        v + "/learning/samples", dds::QosPreset::samples(),
+        [this, v](const msg::IrlSample& m, const dds::MessageInfo&) {
+          // Checked here: the samples are used later, on the learner's own thread.
+          if (!dds::accept_stamp(node_, v + "/learning/samples", "header.stamp", m.header().stamp())) return;
+          std::lock_guard<std::mutex> lock(mutex_);
+          samples_.emplace_back(v, m);
+          wake_.notify_all();
+        });
   }
 }
 

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "dds/graph.hpp"
+#include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
-#include "dds/time_msg.hpp"
 #include "metrics/signal_metrics.hpp"
 #include "service/log.hpp"
 
@@ -25,7 +25,7 @@ namespace {
 template <class M>
 void stamp(M& m, std::int64_t ns, const char* frame)
 {
-  m.header().stamp(dds::to_time_msg(ns));
+  time::to_idl(ns, m.header().stamp());
   m.header().frame_id(frame);
 }
 }  // namespace
@@ -251,7 +251,8 @@ SimNode::~SimNode()
 
 void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
 {
-  const std::int64_t stamp_ns = dds::from_time_msg(m.state_stamp());
+  if (!dds::accept_stamp(node_, io_[i]->ns + "/control/command", "state_stamp", m.state_stamp())) return;
+  const std::int64_t stamp_ns = time::from_idl(m.state_stamp());
   if (!std::isfinite(m.u_v()) || !std::isfinite(m.u_w()))  // still this step's answer: the box holds the last valid one
     service::log::warn_once("sim:command:non-finite",
                             "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
@@ -321,7 +322,8 @@ constexpr double kSummaryWindow = 20.0;  // [s] the report's convergence window
 
 void SimNode::on_tracking(std::size_t i, const msg::TrackingStatus& m)
 {
-  const double t = static_cast<double>(dds::from_time_msg(m.header().stamp())) * 1e-9;
+  if (!dds::accept_stamp(node_, io_[i]->ns + "/control/tracking", "header.stamp", m.header().stamp())) return;
+  const double t = time::to_seconds(time::from_idl(m.header().stamp()));
   if (!std::isfinite(m.y_e())) return;
   VehicleIo& io = *io_[i];
   std::lock_guard<std::mutex> lock(io.tracking_mutex);
@@ -443,7 +445,7 @@ void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
     if (io.state) add(io.state, perfect_state_msg(o.truth, t_ns));
   }
   msg::Clock c;
-  c.clock(dds::to_time_msg(t_ns));
+  time::to_idl(t_ns, c.clock());
   add(clock_pub_, c);
   deliver(std::move(p));
 }

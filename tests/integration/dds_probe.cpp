@@ -7,11 +7,14 @@
 //          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
 //          --expect-incompatible  --stay
 //          --dds-profile FILE
+//          talk only: --topic NAME (one type: publish on NAME instead of the type's name)
+//                     --stamp-nanosec N (header.stamp.nanosec of every sample: N >= 1e9 makes a
+//                     malformed sample, as a hostile participant could send)
 // Prints one line per event ("published Path 0", "equal Path 0", "incompatible Path RELIABILITY")
 // and exits 0 on success, 1 on a mismatch or timeout, 2 on bad arguments.
 #include <chrono>
 #include <condition_variable>
-#include <thread>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -21,6 +24,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/input_error.hpp"
@@ -47,12 +51,14 @@ struct Options {
   bool expect_incompatible = false;
   bool stay = false;
   std::string profile;
+  std::string topic;
+  long stamp_nanosec = -1;  // -1: as make_sample made it
 };
 
 const char* const kUsage =
     "usage: curvetrack-dds-probe talk|listen [--types all|A,B] [--qos sensor|reliable|latched|samples|durable] "
     "[--seed N] [--count N] [--ns NS] [--wait-subscribers N] [--wait-publishers N] [--go-file FILE] [--timeout-ms N] "
-    "[--expect-incompatible] [--stay] [--dds-profile FILE]\n";
+    "[--expect-incompatible] [--stay] [--dds-profile FILE] [--topic NAME] [--stamp-nanosec N]\n";
 
 [[noreturn]] void usage_error(const std::string& why)
 {
@@ -103,10 +109,15 @@ Options parse(int argc, char** argv)
     else if (a == "--expect-incompatible") o.expect_incompatible = true;
     else if (a == "--stay") o.stay = true;
     else if (a == "--dds-profile") o.profile = value(i);
+    else if (a == "--topic")
+      o.topic = value(i);
+    else if (a == "--stamp-nanosec")
+      o.stamp_nanosec = integer(i);
     else usage_error("unknown option '" + a + "'");
   }
   if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples" && o.qos != "durable")
     usage_error("--qos must be sensor, reliable, latched, samples or durable, got '" + o.qos + "'");
+  if (!o.topic.empty() && o.types.size() != 1) usage_error("--topic needs exactly one type in --types");
   return o;
 }
 
@@ -132,6 +143,16 @@ void say(const std::string& line)
   std::cout << line << std::endl;
 }
 
+// Sets header.stamp.nanosec of the types that have a header.
+template <class Msg>
+auto set_stamp_nanosec(Msg& m, std::uint32_t nanosec, int) -> decltype(m.header().stamp().nanosec(nanosec), void())
+{
+  m.header().stamp().nanosec(nanosec);
+}
+template <class Msg>
+void set_stamp_nanosec(Msg&, std::uint32_t, long)
+{}
+
 bool wanted(const Options& o, const std::string& type) { return o.types.empty() || o.types.count(type) > 0; }
 
 int talk(const Options& o, dds::Node& node)
@@ -142,10 +163,13 @@ int talk(const Options& o, dds::Node& node)
     using Msg = typename decltype(tag)::type;
     const std::string type = short_name(dds::MessageTraits<Msg>::kTypeName);
     if (!wanted(o, type)) return;
-    std::shared_ptr<dds::Publisher<Msg>> pub = node.create_publisher<Msg>(type, preset(o.qos));
+    std::shared_ptr<dds::Publisher<Msg>> pub =
+        node.create_publisher<Msg>(o.topic.empty() ? type : o.topic, preset(o.qos));
     writers.push_back(pub);
     publish.push_back([pub, type, &o](int k) {
-      if (!pub->publish(curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k))))
+      Msg sample = curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k));
+      if (o.stamp_nanosec >= 0) set_stamp_nanosec(sample, static_cast<std::uint32_t>(o.stamp_nanosec), 0);
+      if (!pub->publish(sample))
         say("publish-failed " + type + " " + std::to_string(k));
       else
         say("published " + type + " " + std::to_string(k));

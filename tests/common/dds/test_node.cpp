@@ -11,7 +11,9 @@
 #include <condition_variable>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "dds/node.hpp"
@@ -130,6 +132,54 @@ TEST(Node, ASampleArrivingWhileItsSubscriptionIsBeingCreatedIsDelivered)
   stop = true;
   writer.join();
   EXPECT_EQ(subscriptions_that_got_samples, kSubscriptions);
+}
+
+TEST(Node, ACallbackThatThrowsLosesItsSampleOnlyAndIsCountedPerTopic)
+{
+  // The guard of every subscription callback: an exception (e.g. a malformed stamp) must never
+  // reach Fast DDS' thread, which would end the process. The sample is dropped and counted on its
+  // topic; the next one is delivered.
+  Node node(options("guard", "/guard"));
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<int> delivered;
+  auto sub = node.create_subscription<curvetrack_msgs::msg::Clock>(
+      "ticks", QosPreset::reliable(10),
+      [&](const curvetrack_msgs::msg::Clock& msg, const curvetrack::dds::MessageInfo&) {
+        if (msg.clock().sec() == 1) throw std::invalid_argument("Time.nanosec 2000000000 is not below 1e9");
+        if (msg.clock().sec() == 2) throw 42;  // not even a std::exception
+        std::lock_guard<std::mutex> lock(m);
+        delivered.push_back(msg.clock().sec());
+        cv.notify_all();
+      });
+  auto pub = node.create_publisher<curvetrack_msgs::msg::Clock>("ticks", QosPreset::reliable(10));
+  ASSERT_TRUE(pub->wait_for_subscribers(1, 5s));
+  curvetrack_msgs::msg::Clock c;
+  for (int sec : {1, 2, 3}) {
+    c.clock().sec(sec);
+    ASSERT_TRUE(pub->publish(c));
+  }
+  {
+    std::unique_lock<std::mutex> lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, 5s, [&] { return !delivered.empty(); }));
+  }
+  EXPECT_EQ(delivered, std::vector<int>{3});
+  EXPECT_EQ(sub->received_count(), 3u);
+  EXPECT_EQ(sub->rejected_count(), 2u);
+  EXPECT_EQ(node.rejections()->count("/guard/ticks"), 2u);
+  EXPECT_EQ(node.rejections()->total(), 2u);
+}
+
+TEST(Node, AServicesOwnRejectionIsCountedUnderTheResolvedTopic)
+{
+  Node node(options("checker", "/uav7"));
+  node.reject_sample("state", "header.stamp", "nanosec 2000000000 is not below 1e9");
+  node.reject_sample("/clock", "clock", "sec -1 is before the epoch");
+  node.reject_sample("state", "header.stamp", "again");
+  EXPECT_EQ(node.rejections()->count("/uav7/state"), 2u);
+  EXPECT_EQ(node.rejections()->count("/clock"), 1u);
+  EXPECT_EQ(node.rejections()->total(), 3u);
+  EXPECT_EQ(node.rejections()->by_topic().size(), 2u);
 }
 
 // The profile a node loads is the one its participant runs with. Fast DDS 2.9 reads the factory's

@@ -44,6 +44,17 @@ TEST(TimeMsg, ConvertsBothWaysWithFloorForNegatives)
             std::int64_t{std::numeric_limits<std::int32_t>::max()} * 1'000'000'000 + 999'999'999);
 }
 
+TEST(TimeMsg, StampProblemNamesWhatMakesAReceivedTimeUnusable)
+{
+  EXPECT_EQ(stamp_problem(TimeMsg{0, 0}), "");
+  EXPECT_EQ(stamp_problem(TimeMsg{std::numeric_limits<std::int32_t>::max(), 999'999'999u}), "");
+  EXPECT_EQ(stamp_problem(TimeMsg{5, 2'000'000'000u}), "nanosec 2000000000 is not below 1e9");
+  EXPECT_EQ(stamp_problem(TimeMsg{0, 1'000'000'000u}), "nanosec 1000000000 is not below 1e9");
+  EXPECT_EQ(stamp_problem(TimeMsg{-1, 0}), "sec -1 is before the epoch");
+  // What passes the check converts without throwing.
+  EXPECT_NO_THROW(from_time_msg(TimeMsg{0, 999'999'999u}));
+}
+
 TEST(Seconds, ConvertsAndRejectsNonRepresentable)
 {
   EXPECT_EQ(seconds_to_nanoseconds(0.02), 20'000'000);

@@ -35,7 +35,7 @@
 #include "curvetrack_msgs/VehicleState.h"
 #include "dds/node.hpp"
 #include "dds/shutdown.hpp"
-#include "dds/time_msg.hpp"
+#include "time/time_point.hpp"
 
 namespace dds = curvetrack::dds;
 namespace msg = curvetrack_msgs::msg;
@@ -156,7 +156,7 @@ class Commander {
     char line[512];
     std::snprintf(line, sizeof line,
                   "%lld,%llu,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%d\n",
-                  static_cast<long long>(dds::from_time_msg(m.header().stamp())),
+                  static_cast<long long>(curvetrack::time::from_idl(m.header().stamp())),
                   static_cast<unsigned long long>(m.step()), m.episode(), m.x(), m.y(), m.z(), m.psi(), m.airspeed(),
                   m.vx(), m.vy(), m.yaw_rate(), m.wind_x(), m.wind_y(), m.u_v(), m.u_w(),
                   static_cast<unsigned long long>(m.clipped_commands()), m.crashed() ? 1 : 0);
@@ -167,7 +167,7 @@ class Commander {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     episode_ = m.episode();
-    episode_start_ns_ = dds::from_time_msg(m.header().stamp());
+    episode_start_ns_ = curvetrack::time::from_idl(m.header().stamp());
     // A state of the new episode answered with the old episode tag is ignored by the sim: answer again.
     if (have_state_ && last_state_ns_ >= episode_start_ns_ && answered_episode_ != episode_) answer(last_state_ns_);
   }
@@ -175,7 +175,7 @@ class Commander {
   void on_state(const msg::VehicleState& m)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::int64_t t = dds::from_time_msg(m.header().stamp());
+    const std::int64_t t = curvetrack::time::from_idl(m.header().stamp());
     if (state_file_.is_open()) {
       char line[400];
       std::snprintf(line, sizeof line, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u,%.17g,%.17g\n",
@@ -198,8 +198,8 @@ class Commander {
     if (!command_pub_) return;
     const double s = static_cast<double>(t - episode_start_ns_) * 1e-9;
     msg::ControlCommand c;
-    c.header().stamp(dds::to_time_msg(t));
-    c.state_stamp(dds::to_time_msg(t));
+    curvetrack::time::to_idl(t, c.header().stamp());
+    curvetrack::time::to_idl(t, c.state_stamp());
     // (19, 0) at s = 0: a startup timeout (the sim holds the start command) changes nothing.
     c.u_v(o_.airspeed > 0.0 ? o_.airspeed : o_.constant ? 19.0 : 19.0 + 2.0 * std::sin(0.3 * s));
     c.u_w(o_.constant || o_.airspeed > 0.0 ? 0.0 : 0.15 * std::sin(0.25 * s));

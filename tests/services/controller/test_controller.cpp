@@ -142,6 +142,46 @@ TEST(OnboardController, TheStateBeforeThePathIsAnsweredOnceThePathArrives)
   EXPECT_FALSE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());  // and not again as a new state
 }
 
+TEST(OnboardController, AStateWithAnInvalidStampIsRefusedNamingTheFieldBeforeOrAfterThePath)
+{
+  // nanosec >= 1e9 used to throw out of on_state, on the middleware's thread: the end of the process.
+  controller::OnboardController c(params());
+  const path::PathPoint p0 = training_path().at(0.0);
+  msg::VehicleState bad = state(0.0, p0.x, p0.y, p0.psi);
+  bad.header().stamp().nanosec(2'000'000'000u);
+  EXPECT_FALSE(c.on_state(bad).has_value());  // no path yet: it must not be kept for later either
+  EXPECT_EQ(c.counters().rejected_states, 1);
+  EXPECT_EQ(c.counters().states_without_path, 0);
+  EXPECT_EQ(c.last_rejection().field, "header.stamp");
+  EXPECT_NE(c.last_rejection().why.find("2000000000"), std::string::npos) << c.last_rejection().why;
+  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_FALSE(c.answer_unanswered(ns(0.0)).has_value());
+  EXPECT_FALSE(c.on_state(bad).has_value());
+  msg::VehicleState before_epoch = state(0.0, p0.x, p0.y, p0.psi);
+  before_epoch.header().stamp().sec(-5);
+  EXPECT_FALSE(c.on_state(before_epoch).has_value());
+  EXPECT_EQ(c.counters().rejected_states, 3);
+  EXPECT_NE(c.last_rejection().why.find("before the epoch"), std::string::npos) << c.last_rejection().why;
+  // A good state afterwards is flown as if the bad ones had never come.
+  EXPECT_TRUE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());
+  msg::VehicleState nan = state(0.04, std::nan(""), p0.y, p0.psi);
+  EXPECT_FALSE(c.on_state(nan).has_value());
+  EXPECT_EQ(c.last_rejection().field, "x, y or psi");
+}
+
+TEST(OnboardController, AnEpisodeStartWithAnInvalidStampIsRefused)
+{
+  controller::OnboardController c(params());
+  ASSERT_EQ(c.set_path(path_message()), "");
+  msg::EpisodeStart e = episode(3, 1.0, 0.0);
+  e.header().stamp().nanosec(1'000'000'000u);
+  EXPECT_FALSE(c.on_episode(e));
+  EXPECT_EQ(c.counters().rejected_episodes, 1);
+  EXPECT_EQ(c.counters().episodes, 0);
+  EXPECT_EQ(c.episode(), 0u);
+  EXPECT_EQ(c.last_rejection().field, "header.stamp");
+}
+
 TEST(OnboardController, AStaleUnansweredStateIsDropped)
 {
   controller::OnboardController c(params());

@@ -1,8 +1,8 @@
 // The sim's DDS message mapping (pure functions: no DDS entity is created).
 #include <gtest/gtest.h>
 
-#include "dds/time_msg.hpp"
 #include "sim/sim_node.hpp"
+#include "time/time_point.hpp"
 
 using namespace curvetrack::sim;
 
@@ -18,7 +18,7 @@ TEST(SimMessages, TruthAndPerfectStateCarryTheTruthAndTheStamp)
   t.yaw_rate = 0.1;
   t.clipped_commands = 3;
   const auto m = truth_msg(t, 1'020'000'000, 51, 2);
-  EXPECT_EQ(curvetrack::dds::from_time_msg(m.header().stamp()), 1'020'000'000);
+  EXPECT_EQ(curvetrack::time::from_idl(m.header().stamp()), 1'020'000'000);
   EXPECT_EQ(m.step(), 51u);
   EXPECT_EQ(m.episode(), 2u);
   EXPECT_EQ(m.x(), 1.5);
@@ -38,7 +38,7 @@ TEST(SimMessages, SensorStampsRoundToTheNanosecond)
 {
   curvetrack::aircraft::GnssSample g;
   g.stamp = 0.1 + 0.2;  // 0.30000000000000004
-  EXPECT_EQ(curvetrack::dds::from_time_msg(gnss_msg(g).header().stamp()), 300'000'000);
+  EXPECT_EQ(curvetrack::time::from_idl(gnss_msg(g).header().stamp()), 300'000'000);
   EXPECT_EQ(seconds_to_stamp_ns(12.34), 12'340'000'000);
 }
 
