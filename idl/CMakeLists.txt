@@ -1,5 +1,7 @@
-# The topic contract: generate C++ types, PubSubTypes and TypeObjects with fastddsgen at build
-# time into the build tree (never committed), and embed the IDL text for MCAP schemas.
+# The topic contract: generate C++ types and PubSubTypes with fastddsgen at build time into the
+# build tree (never committed), and embed the IDL text for MCAP schemas. No TypeObjects
+# (-typeobject): what Fast DDS 2.9 propagates from them crashes other Fast DDS 2.9 participants
+# and Cyclone DDS refuses it (docs/design/services.md, "Type information on the wire").
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 file(GLOB CURVETRACK_IDL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
@@ -9,7 +11,7 @@ set(gen_dir ${CMAKE_BINARY_DIR}/generated/curvetrack_msgs)
 set(gen_sources)
 foreach(idl ${CURVETRACK_IDL_FILES})
   get_filename_component(stem ${idl} NAME_WE)
-  foreach(suffix ".cxx" "PubSubTypes.cxx" "TypeObject.cxx")
+  foreach(suffix ".cxx" "PubSubTypes.cxx")
     list(APPEND gen_sources ${gen_dir}/${stem}${suffix})
   endforeach()
 endforeach()
@@ -18,7 +20,7 @@ add_custom_command(
   OUTPUT ${gen_sources}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   # -cs: case-sensitive identifiers, so a member `header` may have type `Header` (as in ROS 2).
-  COMMAND ${FASTDDSGEN} -cs -typeobject -replace -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CURVETRACK_IDL_FILES} > ${gen_dir}.log
+  COMMAND ${FASTDDSGEN} -cs -replace -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CURVETRACK_IDL_FILES} > ${gen_dir}.log
   DEPENDS ${CURVETRACK_IDL_FILES}
   COMMENT "fastddsgen: generating the curvetrack_msgs types"
   VERBATIM)

@@ -1,8 +1,6 @@
 // Every topic type of the contract (idl/), with what the DDS layer needs to know about it:
-// its generated PubSubType, its DDS type name and its TypeObject registration.
+// its generated PubSubType and its DDS type name.
 #pragma once
-
-#include <mutex>
 
 #include "curvetrack_msgs/AirspeedPubSubTypes.h"
 #include "curvetrack_msgs/ClockPubSubTypes.h"
@@ -21,44 +19,18 @@
 #include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
 #include "curvetrack_msgs/VehicleStatePubSubTypes.h"
 
-// The TypeObject registration functions fastddsgen generates (global namespace). Declared here
-// instead of including the *TypeObject.h headers, which put `using namespace
-// eprosima::fastrtps::types` at global scope and break unrelated code (e.g. Eigen brace-init).
-void registerAirspeedTypes();
-void registerClockTypes();
-void registerControlCommandTypes();
-void registerDiagnosticsTypes();
-void registerEpisodeStartTypes();
-void registerGnssTypes();
-void registerImuTypes();
-void registerIrlSampleTypes();
-void registerLearnerStatusTypes();
-void registerMissionRequestTypes();
-void registerPathTypes();
-void registerPolicyTypes();
-void registerSimCommandTypes();
-void registerSimTruthTypes();
-void registerTrackingStatusTypes();
-void registerVehicleStateTypes();
-
 namespace curvetrack::dds {
 
 // Specialised below for each topic type; a type without one is not a topic of the contract.
 template <class Msg>
 struct MessageTraits;
 
-#define CURVETRACK_DDS_MESSAGE(Type)                                              \
-  template <>                                                                     \
-  struct MessageTraits<curvetrack_msgs::msg::Type> {                              \
-    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                    \
-    static constexpr const char* kTypeName = "curvetrack_msgs::msg::" #Type;     \
-    static constexpr const char* kIdlFile = #Type ".idl";                         \
-    /* TypeObjects let tools (topic echo, other vendors) introspect the type. */  \
-    static void register_type_object()                                            \
-    {                                                                             \
-      static std::once_flag once;                                                 \
-      std::call_once(once, [] { ::register##Type##Types(); });                    \
-    }                                                                             \
+#define CURVETRACK_DDS_MESSAGE(Type)                                         \
+  template <>                                                                \
+  struct MessageTraits<curvetrack_msgs::msg::Type> {                         \
+    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;               \
+    static constexpr const char* kTypeName = "curvetrack_msgs::msg::" #Type; \
+    static constexpr const char* kIdlFile = #Type ".idl";                    \
   };
 
 CURVETRACK_DDS_MESSAGE(Airspeed)

@@ -91,10 +91,6 @@ Node::Node(NodeOptions options) : options_(std::move(options))
   }
   options_.domain_id = resolve_domain_id(options_.domain_id);
   profile_ = load_profile(options_.profile_file);
-  // Fast DDS 2.9's TypeObjectFactory is not safe against registration racing with discovery
-  // (which builds dynamic types from remote type information on its own threads): register
-  // every type object before the participant exists.
-  for_each_message_type([](auto tag) { MessageTraits<typename decltype(tag)::type>::register_type_object(); });
   core_ = std::make_shared<NodeCore>(options_.domain_id, fully_qualified_name());
 }
 

@@ -80,12 +80,9 @@ class RawPubSubType : public fdds::TopicDataType {
 
 fdds::TypeSupport make_raw_support(const std::string& type_name)
 {
-  // The TypeObject of a contract type goes out with the raw endpoint too (looked up by name).
-  for_each_message_type([&](auto tag) {
-    using Msg = typename decltype(tag)::type;
-    if (type_name == MessageTraits<Msg>::kTypeName) MessageTraits<Msg>::register_type_object();
-  });
-  return fdds::TypeSupport(new RawPubSubType(type_name));
+  auto* type = new RawPubSubType(type_name);
+  announce_no_type_information(*type);  // as the typed endpoints
+  return fdds::TypeSupport(type);
 }
 
 // The topic for a raw endpoint; refuses a node whose type of that name is a typed one.
