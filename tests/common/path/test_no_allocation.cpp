@@ -14,6 +14,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// The replacements pair malloc with free; GCC (at -O1, where it inlines them into gtest's
+// `new TestClass`) takes the builtin operator new for the allocator and warns of a mismatch.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size)
 {
   ++g_allocations;
@@ -22,6 +26,7 @@ void* operator new(std::size_t size)
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 TEST(PathHotPath, AtNearestAndVtpDoNotAllocate)
 {
