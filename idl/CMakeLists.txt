@@ -18,9 +18,12 @@ endforeach()
 
 add_custom_command(
   OUTPUT ${gen_sources}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir} ${gen_dir}.tmp
   # -cs: case-sensitive identifiers, so a member `header` may have type `Header` (as in ROS 2).
-  COMMAND ${FASTDDSGEN} -cs -replace -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${CURVETRACK_IDL_FILES} > ${gen_dir}.log
+  # -t: fastddsgen preprocesses each file to <tmp>/<name>.idl.cc, by default in /tmp; two builds
+  # generating at once (two build folders, two checkouts) would read each other's half-written
+  # files and generate empty types.
+  COMMAND ${FASTDDSGEN} -cs -replace -d ${gen_dir} -t ${gen_dir}.tmp -I ${CMAKE_CURRENT_SOURCE_DIR} ${CURVETRACK_IDL_FILES} > ${gen_dir}.log
   DEPENDS ${CURVETRACK_IDL_FILES}
   COMMENT "fastddsgen: generating the curvetrack_msgs types"
   VERBATIM)
