@@ -50,6 +50,13 @@ endif()
 
 add_subdirectory(idl)
 curvetrack_add_subdirectories(common)
+if(CURVETRACK_SANITIZE STREQUAL "thread" AND TARGET curvetrack_dds)
+  # TSan does not intercept pthread_mutex_clocklock (Fast DDS' timed mutexes): a forwarding
+  # definition in every executable that uses Fast DDS (deploy/sanitizers/tsan_clocklock.cpp says why).
+  target_sources(curvetrack_dds PRIVATE ${PROJECT_SOURCE_DIR}/deploy/sanitizers/tsan_clocklock.cpp)
+  target_link_options(curvetrack_dds INTERFACE -Wl,--undefined=pthread_mutex_clocklock
+                      -Wl,--export-dynamic-symbol=pthread_mutex_clocklock)
+endif()
 curvetrack_add_subdirectories(services)
 install(DIRECTORY deploy/profiles deploy/paths deploy/policies deploy/training DESTINATION ${CMAKE_INSTALL_DATADIR}/curvetrack OPTIONAL)
 
