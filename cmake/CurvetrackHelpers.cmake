@@ -74,6 +74,7 @@ function(curvetrack_add_gtest name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
+    DISCOVERY_TIMEOUT 60  # listing the cases of a sanitizer build on a loaded machine can take seconds
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
     PROPERTIES TIMEOUT ${ARG_TIMEOUT})
   # The labels are set after discovery: CMake 3.25's discovery splits a list-valued property.
