@@ -10,7 +10,10 @@ int main(int argc, char** argv)
 {
   using namespace curvetrack;
   dds::Shutdown::install();
-  auto [args, params] = config::parse_or_exit<estimator::EstimatorParams>(argc, argv);  // exit 2 before DDS
+  auto parsed = config::parse_or_exit<estimator::EstimatorParams>(argc, argv);  // exit 2 before DDS
+  // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
+  auto& args = parsed.args;
+  auto& params = parsed.params;
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     estimator::EstimatorNode estimator(node, params);

@@ -13,7 +13,10 @@ using namespace curvetrack;
 int main(int argc, char** argv)
 {
   dds::Shutdown::install();
-  auto [args, params] = config::parse_or_exit<learner::LearnerParams>(argc, argv);
+  auto parsed = config::parse_or_exit<learner::LearnerParams>(argc, argv);
+  // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
+  auto& args = parsed.args;
+  auto& params = parsed.params;
   std::optional<learner::Checkpoint> resume;
   std::optional<learning::PolicyFile> initial;
   try {

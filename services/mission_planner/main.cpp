@@ -15,7 +15,10 @@ using namespace curvetrack;
 int main(int argc, char** argv)
 {
   dds::Shutdown::install();
-  auto [args, params] = config::parse_or_exit<mission_planner::MissionPlannerParams>(argc, argv);
+  auto parsed = config::parse_or_exit<mission_planner::MissionPlannerParams>(argc, argv);
+  // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
+  auto& args = parsed.args;
+  auto& params = parsed.params;
   mission_planner::MissionPlanner planner(params.box, params.v_d, params.airframe, params.sources);
   const mission_planner::Outcome first = planner.load_file(params.path_file);
   if (!first.accepted) {

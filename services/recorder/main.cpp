@@ -48,7 +48,10 @@ int main(int argc, char** argv)
   using namespace curvetrack;
   dds::Shutdown::install();
   recorder::RecorderFlags flags;
-  auto [args, params] = config::parse_or_exit<recorder::RecorderParams>(argc, argv, flags.command_line());
+  auto parsed = config::parse_or_exit<recorder::RecorderParams>(argc, argv, flags.command_line());
+  // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
+  auto& args = parsed.args;
+  auto& params = parsed.params;
   try {
     flags.apply(params);
   } catch (const InputError& e) {

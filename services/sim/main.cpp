@@ -12,7 +12,10 @@ int main(int argc, char** argv)
 {
   using namespace curvetrack;
   dds::Shutdown::install();
-  auto [args, params] = config::parse_or_exit<sim::SimParams>(argc, argv);  // exit 2 before any DDS entity
+  auto parsed = config::parse_or_exit<sim::SimParams>(argc, argv);  // exit 2 before any DDS entity
+  // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
+  auto& args = parsed.args;
+  auto& params = parsed.params;
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     sim::SimNode sim(node, params);
