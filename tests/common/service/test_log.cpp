@@ -78,8 +78,10 @@ TEST(Logger, AKeyBelowTheLevelIsNotSpentAndLogsOnceTheLevelAllowsIt)
 TEST(Logger, LinesFromManyThreadsNeverInterleave)
 {
   Captured c;
+  constexpr int kThreads = 4;
   std::vector<std::thread> threads;
-  for (int t = 0; t < 4; ++t)
+  threads.reserve(kThreads);
+  for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&c, t] {
       for (int i = 0; i < 200; ++i) c.logger.line(LogLevel::kInfo) << "thread " << t << " line " << i << " end";
     });
