@@ -91,3 +91,12 @@ function(curvetrack_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endfunction()
+
+# curvetrack_uses_regex(a.cpp ...): sources (of the current folder) that include <regex>. GCC 12 at
+# -O1 with ASan warns falsely inside libstdc++'s <regex> (-Wmaybe-uninitialized on std::function's
+# move in _NFA::_M_insert_*): there it stays a warning, not an error; other builds keep it an error.
+function(curvetrack_uses_regex)
+  if(CURVETRACK_SANITIZE STREQUAL "address")
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -Wno-error=maybe-uninitialized)
+  endif()
+endfunction()

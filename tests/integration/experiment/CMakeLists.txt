@@ -12,3 +12,4 @@ foreach(dep curvetrack-planner curvetrack-sim curvetrack-estimator curvetrack-co
     add_dependencies(test_integration_experiment ${dep})
   endif()
 endforeach()
+curvetrack_uses_regex(test_experiment.cpp)

@@ -10,6 +10,7 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-learner)
     add_dependencies(test_integration_flight ${dep})
   endif()
 endforeach()
+curvetrack_uses_regex(test_flight.cpp)
 
 # 20 short lockstep flights, each recorded: the recording holds every sample the run published.
 curvetrack_add_gtest(test_integration_recording

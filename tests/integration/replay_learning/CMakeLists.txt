@@ -10,3 +10,4 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-sim curvetrack-l
     add_dependencies(test_integration_replay_learning ${dep})
   endif()
 endforeach()
+curvetrack_uses_regex(test_replay_learning.cpp)

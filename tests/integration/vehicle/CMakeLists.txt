@@ -10,3 +10,4 @@ curvetrack_add_gtest(test_integration_vehicle
   LABELS integration
   TIMEOUT 120)
 add_dependencies(test_integration_vehicle curvetrack-sim curvetrack-estimator curvetrack-scripted-commander)
+curvetrack_uses_regex(test_vehicle_lockstep.cpp)
