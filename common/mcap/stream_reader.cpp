@@ -53,6 +53,7 @@ class MemorySource : public Source {
   std::size_t read(std::uint8_t* dst, std::size_t n) override
   {
     const std::size_t k = std::min(n, bytes_.size() - pos_);
+    if (k == 0) return 0;  // an empty buffer's data() may be null, and memcpy from null is undefined
     std::memcpy(dst, bytes_.data() + pos_, k);
     pos_ += k;
     return k;
