@@ -10,7 +10,7 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-learner)
     add_dependencies(test_integration_flight ${dep})
   endif()
 endforeach()
-curvetrack_uses_regex(test_flight.cpp)
+curvetrack_uses_regex(test_flight.cpp test_launch.cpp test_recording.cpp)
 
 # 20 short lockstep flights, each recorded: the recording holds every sample the run published.
 curvetrack_add_gtest(test_integration_recording
