@@ -44,7 +44,7 @@ ControlCommand finish(const ControlContext& c, double u_v, double u_w)
   out.error = frenet_error(c.vehicle, c.vtp);
   out.u_v = u_v;
   out.u_w = u_w;
-  out.u_bar = feedforward(c.v_d, c.vtp.kappa);
+  out.u_bar = c.u_bar;
   out.u_tilde = Eigen::Vector2d(u_v, u_w) - out.u_bar;
   return out;
 }
@@ -52,7 +52,7 @@ ControlCommand finish(const ControlContext& c, double u_v, double u_w)
 double speed_hold(const SpeedHoldParams& p, const ControlContext& c, const InputBox& box)
 {
   const double x_e = frenet_error(c.vehicle, c.vtp).x();
-  return saturate(c.v_d - p.k_speed * x_e, box.v_min, box.v_max);
+  return saturate(c.u_bar.x() - p.k_speed * x_e, box.v_min, box.v_max);
 }
 
 }  // namespace
@@ -158,10 +158,49 @@ ControlCommand BacksteppingController::compute(const ControlContext& c)
   const double e_x = co * dx + si * dy;
   const double e_y = -si * dx + co * dy;
   const double e_psi = wrap_angle(c.vtp.psi - c.vehicle.psi);
-  const double w_d = c.v_d * c.vtp.kappa;
-  const double u_v = c.v_d * std::cos(e_psi) + params_.k_x * e_x;
-  const double u_w = w_d + c.v_d * (params_.k_y * e_y + params_.k_psi * std::sin(e_psi));
+  // The feed-forward in place of Kanayama's (v_d, w_d): the same with the paper's.
+  const double u_v = c.u_bar.x() * std::cos(e_psi) + params_.k_x * e_x;
+  const double u_w = c.u_bar.y() + c.v_d * (params_.k_y * e_y + params_.k_psi * std::sin(e_psi));
   return finish(c, saturate(u_v, box_.v_min, box_.v_max), saturate(u_w, -box_.w_max, box_.w_max));
+}
+
+void NpfgControllerParams::validate() const
+{
+  guidance.validate();
+  require(search_window > 0.0, "npfg: search_window must be > 0");
+  require(speed.k_speed >= 0.0 && std::isfinite(speed.k_speed), "npfg: k_speed must be >= 0");
+}
+
+NpfgController::NpfgController(NpfgControllerParams params, InputBox box) : params_(params), box_(box)
+{
+  params_.validate();
+  check_box(box_);
+}
+
+ControlCommand NpfgController::compute(const ControlContext& c)
+{
+  const path::Path& path = require_path(c, "npfg");
+  const double s = nearest_s(path, c.vehicle, has_hint_, s_hint_, params_.search_window);
+  const path::PathPoint near = path.at(s);
+  NpfgInput in;
+  in.path_tangent = Eigen::Vector2d(std::cos(near.psi), std::sin(near.psi));
+  in.track_error = -std::sin(near.psi) * (c.vehicle.x - near.x) + std::cos(near.psi) * (c.vehicle.y - near.y);
+  in.curvature = near.kappa;
+  in.wind = c.wind;
+  // Without an estimate of the ground velocity (the kinematic model flown offline), the air
+  // velocity along the flown angle at the commanded speed.
+  const double v_a = c.airspeed > 0.0 ? c.airspeed : c.u_bar.x();
+  in.ground_velocity = c.ground_velocity.squaredNorm() > 0.0
+                           ? c.ground_velocity
+                           : Eigen::Vector2d(v_a * std::cos(c.vehicle.psi), v_a * std::sin(c.vehicle.psi)) + c.wind;
+  const double u_v = speed_hold(params_.speed, c, box_);
+  in.airspeed_nominal = u_v;
+  in.airspeed_max = box_.v_max;
+  const NpfgOutput g = npfg_guidance(in, params_.guidance);
+  // Coordinated turn: a = v_a psi'. More airspeed only where the wind makes the bearing infeasible.
+  const double u_w = g.lateral_acceleration / std::max(v_a, 1.0);
+  return finish(c, saturate(std::max(u_v, g.airspeed_reference), box_.v_min, box_.v_max),
+                saturate(u_w, -box_.w_max, box_.w_max));
 }
 
 }  // namespace curvetrack::control

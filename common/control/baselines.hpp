@@ -4,6 +4,7 @@
 #pragma once
 
 #include "control/controller.hpp"
+#include "control/npfg.hpp"
 
 namespace curvetrack::control {
 
@@ -87,6 +88,31 @@ class BacksteppingController final : public Controller {
  private:
   BacksteppingParams params_;
   InputBox box_;
+};
+
+// NPFG (npfg.hpp) with PX4's defaults: lateral acceleration -> heading rate a / v_a (coordinated
+// turn), the speed channel of PLOS/NLGL (u_v = sat(u_bar_v - k_speed x_e)), raised only if the
+// guidance asks for more airspeed to keep a bearing feasible in strong wind.
+struct NpfgControllerParams {
+  NpfgParams guidance;
+  double search_window = 200;  // [m]
+  SpeedHoldParams speed;
+  void validate() const;
+};
+
+class NpfgController final : public Controller {
+ public:
+  NpfgController(NpfgControllerParams params, InputBox box);
+  std::string kind() const override { return "npfg"; }
+  const InputBox& box() const override { return box_; }
+  void reset() override { has_hint_ = false; }
+  ControlCommand compute(const ControlContext& context) override;
+
+ private:
+  NpfgControllerParams params_;
+  InputBox box_;
+  bool has_hint_ = false;
+  double s_hint_ = 0.0;
 };
 
 }  // namespace curvetrack::control

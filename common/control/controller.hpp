@@ -12,10 +12,16 @@
 namespace curvetrack::control {
 
 struct ControlContext {
-  VehiclePose vehicle;              // current estimate of the vehicle pose
+  VehiclePose vehicle;              // current estimate of the vehicle pose (psi: the angle the error uses)
   path::PathPoint vtp;              // the virtual target point s(t) = s0 + v_d (t - t0)
   double v_d = 19.0;                // VTP speed [m/s]
   const path::Path* path = nullptr; // the reference path (look-ahead baselines need it)
+  // The common feed-forward (feedforward.hpp), formed once by the caller for every controller.
+  Eigen::Vector2d u_bar = Eigen::Vector2d::Zero();
+  // What the estimator knows beyond the pose (ENU): path followers in wind need it.
+  Eigen::Vector2d ground_velocity = Eigen::Vector2d::Zero();  // [m/s]
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();             // [m/s]
+  double airspeed = 0.0;                                      // [m/s]
 };
 
 struct ControlCommand {
@@ -29,7 +35,7 @@ struct ControlCommand {
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual std::string kind() const = 0;  // "irl", "plos", "nlgl", "bs"
+  virtual std::string kind() const = 0;  // "irl", "plos", "nlgl", "bs", "npfg"
   virtual const InputBox& box() const = 0;
   // Forget internal state (look-ahead hints) before a new episode.
   virtual void reset() {}

@@ -82,43 +82,53 @@ class Quadratic6 final : public CriticBasis {
 //   [X^2, Y^2, X Y, c, s^2, Y s, X s, X c, Y c]
 // Continuous (and smooth) across psi_e = +-pi, no linear terms (so grad V = 0 on the path and no
 // steady offset), and the scaling puts position and heading features on one metric.
-class Trig9 final : public CriticBasis {
+// trig9: heading-periodic, position-scaled; trig10 adds (1 - cos psi)^3, a heading term that is
+// flat near psi = 0 (psi^6 / 8) and large at +-pi: the value of a policy grows far faster towards
+// a reversed heading than a quadratic can follow, and without this term the fit buys that growth
+// with a steep near-field heading curvature (a switching law on a lagged airframe; docs/method.md).
+class TrigBasis final : public CriticBasis {
  public:
-  explicit Trig9(double scale) : L_(scale) {}
-  std::string name() const override { return "trig9"; }
+  TrigBasis(double scale, bool cubed_heading) : L_(scale), cubed_(cubed_heading) {}
+  std::string name() const override { return cubed_ ? "trig10" : "trig9"; }
   std::vector<double> params() const override { return {L_}; }
-  int size() const override { return 9; }
+  int size() const override { return cubed_ ? 10 : 9; }
   std::vector<std::string> feature_names() const override
   {
-    return {"X^2", "Y^2", "X*Y", "1-cos(psi)", "sin(psi)^2", "Y*sin(psi)", "X*sin(psi)", "X*(1-cos(psi))", "Y*(1-cos(psi))"};
+    std::vector<std::string> n = {"X^2",           "Y^2",        "X*Y",        "1-cos(psi)",
+                                  "sin(psi)^2",    "Y*sin(psi)", "X*sin(psi)", "X*(1-cos(psi))",
+                                  "Y*(1-cos(psi))"};
+    if (cubed_) n.push_back("(1-cos(psi))^3");
+    return n;
   }
   Eigen::VectorXd features(const Eigen::Vector3d& e) const override
   {
     const double X = e.x() / L_, Y = e.y() / L_, c = 1.0 - std::cos(e.z()), s = std::sin(e.z());
-    Eigen::VectorXd f(9);
-    f << X * X, Y * Y, X * Y, c, s * s, Y * s, X * s, X * c, Y * c;
+    Eigen::VectorXd f(size());
+    f.head<9>() << X * X, Y * Y, X * Y, c, s * s, Y * s, X * s, X * c, Y * c;
+    if (cubed_) f[9] = c * c * c;
     return f;
   }
   Eigen::MatrixXd jacobian(const Eigen::Vector3d& e) const override
   {
     const double X = e.x() / L_, Y = e.y() / L_, c = 1.0 - std::cos(e.z()), s = std::sin(e.z()), co = std::cos(e.z());
     const double k = 1.0 / L_;
-    Eigen::MatrixXd j(9, 3);
-    j << 2 * X * k, 0, 0,     //
-        0, 2 * Y * k, 0,      //
-        Y * k, X * k, 0,      //
-        0, 0, s,              //
-        0, 0, 2 * s * co,     //
-        0, s * k, Y * co,     //
-        s * k, 0, X * co,     //
-        c * k, 0, X * s,      //
+    Eigen::MatrixXd j(size(), 3);
+    j.topRows<9>() << 2 * X * k, 0, 0,  //
+        0, 2 * Y * k, 0,                //
+        Y * k, X * k, 0,                //
+        0, 0, s,                        //
+        0, 0, 2 * s * co,               //
+        0, s * k, Y * co,               //
+        s * k, 0, X * co,               //
+        c * k, 0, X * s,                //
         0, c * k, Y * s;
+    if (cubed_) j.row(9) << 0, 0, 3 * c * c * s;
     return j;
   }
   Eigen::VectorXd weights_from_quadratic(const Eigen::Matrix3d& P) const override
   {
-    // Second order at 0: c ~ psi^2 / 2, s ~ psi, s^2 ~ psi^2; X c, Y c are third order.
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(9);
+    // Second order at 0: c ~ psi^2 / 2, s ~ psi, s^2 ~ psi^2; X c, Y c, c^3 are of higher order.
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(size());
     w[0] = P(0, 0) * L_ * L_;
     w[1] = P(1, 1) * L_ * L_;
     w[2] = 2 * P(0, 1) * L_ * L_;
@@ -130,6 +140,7 @@ class Trig9 final : public CriticBasis {
 
  private:
   double L_;
+  bool cubed_;
 };
 
 struct Entry {
@@ -141,14 +152,27 @@ struct Entry {
 const std::vector<Entry>& registry()
 {
   static const std::vector<Entry> table = {
-      {{"paper9", "the paper's (48): 3 linear + 6 quadratic terms of the raw error; no parameters"}, 0,
+      {{"paper9", "the paper's (48): 3 linear + 6 quadratic terms of the raw error; no parameters"},
+       0,
        [](const std::vector<double>&) { return std::make_unique<Paper9>(); }},
-      {{"quadratic6", "the 6 quadratic terms of (48); no parameters"}, 0,
+      {{"quadratic6", "the 6 quadratic terms of (48); no parameters"},
+       0,
        [](const std::vector<double>&) { return std::make_unique<Quadratic6>(); }},
-      {{"trig9", "heading-periodic, position-scaled: [X^2,Y^2,XY,1-cos,sin^2,Y sin,X sin,X(1-cos),Y(1-cos)]; params [L > 0, metres]"}, 1,
+      {{"trig9",
+        "heading-periodic, position-scaled: [X^2,Y^2,XY,1-cos,sin^2,Y sin,X sin,X(1-cos),Y(1-cos)]; params [L > 0, "
+        "metres]"},
+       1,
        [](const std::vector<double>& p) {
-         if (!(p[0] > 0.0) || !std::isfinite(p[0])) throw std::invalid_argument("basis trig9: scale L must be finite and > 0");
-         return std::make_unique<Trig9>(p[0]);
+         if (!(p[0] > 0.0) || !std::isfinite(p[0]))
+           throw std::invalid_argument("basis trig9: scale L must be finite and > 0");
+         return std::make_unique<TrigBasis>(p[0], false);
+       }},
+      {{"trig10", "trig9 plus (1-cos)^3 (flat near psi = 0, large towards a reversed heading); params [L > 0, metres]"},
+       1,
+       [](const std::vector<double>& p) {
+         if (!(p[0] > 0.0) || !std::isfinite(p[0]))
+           throw std::invalid_argument("basis trig10: scale L must be finite and > 0");
+         return std::make_unique<TrigBasis>(p[0], true);
        }},
   };
   return table;

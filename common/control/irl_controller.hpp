@@ -21,7 +21,9 @@ struct CriticPolicy {
   // Throws std::invalid_argument: no basis, weight count != basis size, non-finite weights,
   // invalid cost or box.
   void validate() const;
-  // The policy command at error e for a VTP of speed v_d and curvature kappa_d.
+  // The policy command at error e around the feed-forward u_bar.
+  PolicyCommand command(const Eigen::Vector3d& e, const Eigen::Vector2d& u_bar) const;
+  // The same around the paper's feed-forward (v_d, v_d kappa_d).
   PolicyCommand command(const Eigen::Vector3d& e, double v_d, double kappa_d) const;
 };
 

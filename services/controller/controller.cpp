@@ -42,8 +42,13 @@ OnboardController::OnboardController(ControllerParams params, std::optional<lear
 {
   cost_.Q = Eigen::Vector3d(params_.q_diag[0], params_.q_diag[1], params_.q_diag[2]).asDiagonal();
   cost_.r = Eigen::Vector2d(params_.r_diag[0], params_.r_diag[1]);
+  tracking_cost_.Q =
+      Eigen::Vector3d(params_.tracking_q_diag[0], params_.tracking_q_diag[1], params_.tracking_q_diag[2]).asDiagonal();
+  tracking_cost_.r = Eigen::Vector2d(params_.tracking_r_diag[0], params_.tracking_r_diag[1]);
+  params_.feedforward.validate();
   if (initial) {
-    if (params_.kind != "irl") throw std::invalid_argument("controller: a policy file needs kind irl");
+    if (params_.kind != control::ControllerKind::kIrl)
+      throw std::invalid_argument("controller: a policy file needs kind irl");
     initial->policy.validate();
     PolicyDefinition def;
     def.version = 0;
@@ -81,7 +86,7 @@ std::string OnboardController::set_path(const msg::Path& m)
   vtp_.reset();
   close_interval(false);
   ++counters_.paths_applied;
-  if (params_.kind == "irl" && !policy_) {
+  if (params_.kind == control::ControllerKind::kIrl && !policy_) {
     // The LQR initial policy (docs/algorithm.md section 7) needs v_d: it is built with the first path.
     auto basis = std::shared_ptr<const control::CriticBasis>(control::make_basis(params_.basis, params_.basis_params));
     PolicyDefinition def;
@@ -104,7 +109,7 @@ std::string OnboardController::set_path(const msg::Path& m)
 void OnboardController::rebuild_controller()
 {
   if (!path_) return;
-  if (params_.kind == "irl") {
+  if (params_.kind == control::ControllerKind::kIrl) {
     control::CriticPolicy cp;
     cp.basis = policy_->basis;
     cp.weights = policy_->weights;
@@ -125,7 +130,8 @@ PolicyDecision OnboardController::offer_policy(const msg::Policy& m, std::string
     else ++counters_.rejected_policies;
     return d;
   };
-  if (params_.kind != "irl") return decide(PolicyDecision::kNotIrl, "controller kind is " + params_.kind);
+  if (params_.kind != control::ControllerKind::kIrl)
+    return decide(PolicyDecision::kNotIrl, std::string("controller kind is ") + control::to_string(params_.kind));
   const std::uint32_t current = policy_ ? policy_->version : 0;
   const bool have_any = policy_.has_value();
   if (have_any && m.version() <= current) {
@@ -307,6 +313,13 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   ctx.vtp = ref.point;
   ctx.v_d = v_d_;
   ctx.path = &*path_;
+  // The estimator's wind, ground velocity and airspeed (non-finite: unknown, as zeros).
+  auto known = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  ctx.wind = Eigen::Vector2d(known(m.wind_x()), known(m.wind_y()));
+  ctx.ground_velocity =
+      known(m.ground_speed()) * Eigen::Vector2d(std::cos(known(m.course())), std::sin(known(m.course())));
+  ctx.airspeed = known(m.v());
+  ctx.u_bar = control::feedforward(params_.feedforward, *path_, ref.point, v_d_, ctx.wind, box_);
   control::ControlCommand cmd = law_->compute(ctx);
 
   StepOutput out;
@@ -323,9 +336,13 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     cmd.u_w = std::clamp(cmd.u_w, -box_.w_max, box_.w_max);
     cmd.u_tilde = Eigen::Vector2d(cmd.u_v, cmd.u_w) - cmd.u_bar;
   }
-  const control::CostWeights& cost = (params_.kind == "irl" && policy_) ? policy_->cost : cost_;
-  const double E = control::state_cost(cmd.error, cost.Q);
-  const double U = control::input_cost(cmd.u_tilde, control::feedback_bounds(cmd.u_bar, box_), cost.r);
+  const control::FeedbackBounds bounds = control::feedback_bounds(cmd.u_bar, box_);
+  // The yardstick every kind reports; the learned policy's own cost for its IRL samples.
+  const double E_report = control::state_cost(cmd.error, tracking_cost_.Q);
+  const double U_report = control::input_cost(cmd.u_tilde, bounds, tracking_cost_.r);
+  const bool learning = params_.kind == control::ControllerKind::kIrl && policy_;
+  const double E = learning ? control::state_cost(cmd.error, policy_->cost.Q) : E_report;
+  const double U = learning ? control::input_cost(cmd.u_tilde, bounds, policy_->cost.r) : U_report;
 
   msg::ControlCommand& c = out.command;
   time::to_idl(t_ns, c.header().stamp());
@@ -333,7 +350,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   time::to_idl(t_ns, c.state_stamp());
   c.u_v(cmd.u_v);
   c.u_w(cmd.u_w);
-  c.controller(params_.kind);
+  c.controller(control::to_string(params_.kind));
   c.policy_version(policy_version());
   c.episode(episode_);
   c.safe_mode(false);
@@ -354,10 +371,10 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   ts.u_bar_w(cmd.u_bar.y());
   ts.u_tilde_v(cmd.u_tilde.x());
   ts.u_tilde_w(cmd.u_tilde.y());
-  ts.cost_rate(E + U);
+  ts.cost_rate(E_report + U_report);
   ts.end_reached(ref.end_reached);
 
-  if (params_.kind == "irl" && params_.publish_samples) {
+  if (params_.kind == control::ControllerKind::kIrl && params_.publish_samples) {
     const std::int64_t T_ns = time::seconds_to_nanoseconds(params_.sample_interval);
     const std::int64_t gap_ns = time::seconds_to_nanoseconds(params_.max_step_gap);
     if (interval_open_) {

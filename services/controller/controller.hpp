@@ -4,7 +4,8 @@
 // * VTP: s(t) = s0 + v_d (t - t0) evaluated at the stamp of each state (states and /clock share one
 //   time base). Without an episode, the first state after a path starts it at the nearest point;
 //   an EpisodeStart restarts it at (s0, t_r) and states stamped before t_r are ignored.
-// * Command: the kind of the parameters (irl, plos, nlgl, bs) through control::Controller; a
+// * Command: the kind of the parameters (irl, plos, nlgl, bs, npfg) through control::Controller,
+//   around the feed-forward of the parameters (paper or wind-aware, from the state's wind); a
 //   non-finite command is replaced by the safe command, one outside the box is clamped and counted
 //   (never sent outside the box).
 // * IRL samples (irl kind): rho = integral of E + U integrated at the control rate (trapezoid on E,
@@ -127,7 +128,8 @@ class OnboardController {
   bool reject(std::int64_t& counter, std::string field, std::string why);
 
   ControllerParams params_;
-  control::CostWeights cost_;  // baselines' cost rate and the initial policy's cost
+  control::CostWeights cost_;           // the LQR initial policy's cost
+  control::CostWeights tracking_cost_;  // control/tracking's cost_rate, every kind
   std::optional<PolicyDefinition> policy_;
   bool initial_from_file_ = false;
 

@@ -7,13 +7,38 @@ namespace curvetrack::controller {
 
 config::Schema ControllerParams::schema()
 {
-  config::Schema s("controller", "Onboard path tracking: learned policy (irl) or a baseline (plos, nlgl, bs).");
-  s.add_string("kind", "irl", "controller law").one_of({"irl", "plos", "nlgl", "bs"});
+  config::Schema s("controller", "Onboard path tracking: learned policy (irl) or a baseline (plos, nlgl, bs, npfg).");
+  s.add_string("kind", "irl", "controller law").one_of(control::controller_kinds());
   s.add_string("policy_file", "", "irl: policy YAML flown from the start; relative to the params file; empty = LQR initial policy");
   s.add_string("basis", "trig9", "irl without policy_file: critic basis of the LQR initial policy");
   s.add_double_list("basis_params", {50.0}, "1", "parameters of that basis (trig9: [L m])");
-  s.add_double_list("q_diag", {1.0, 1.0, 1.0}, "1", "state cost Q diagonal (initial policy, cost rate)").size(3).min(0.0);
-  s.add_double_list("r_diag", {1.0, 1.0}, "1", "input cost R diagonal (initial policy, cost rate)").size(2).greater_than(0.0);
+  s.add_double_list("q_diag", {1.0, 1.0, 1.0}, "1",
+                    "irl without policy_file: state cost Q diagonal of the LQR initial policy")
+      .size(3)
+      .min(0.0);
+  s.add_double_list("r_diag", {1.0, 1.0}, "1",
+                    "irl without policy_file: input cost R diagonal of the LQR initial policy")
+      .size(2)
+      .greater_than(0.0);
+  s.add_double_list("tracking_cost.q_diag", {1.0, 1.0, 1.0}, "1",
+                    "Q of control/tracking's cost_rate, for every kind (Table 1: I3)")
+      .size(3)
+      .min(0.0);
+  s.add_double_list("tracking_cost.r_diag", {1.0, 1.0}, "1",
+                    "R of control/tracking's cost_rate, for every kind (Table 1: I2)")
+      .size(2)
+      .greater_than(0.0);
+  s.add_string("feedforward", "paper",
+               "u_bar for every kind: paper (v_d, v_d kappa) or wind_aware (holds the VTP's ground track in the "
+               "estimated wind)")
+      .one_of({"paper", "wind_aware"});
+  s.add_double("feedforward_preview", 0.0, "s",
+               "curvature of the feed-forward taken v_d * this ahead of the VTP (inner-loop lag); 0 = at the VTP")
+      .range(0.0, 10.0);
+  s.add_double("feedforward_speed_margin", 0.5, "m/s", "wind_aware: u_bar airspeed kept this far inside the box")
+      .range(0.0, 10.0);
+  s.add_double("feedforward_rate_margin", 0.05, "rad/s", "wind_aware: u_bar heading rate kept this far inside the box")
+      .range(0.0, 1.0);
   s.add_double("sample_interval", 0.1, "s", "IRL interval T").range(0.001, 60.0);
   s.add_double("sample_spacing", 0.0, "s", "time between IRL sample starts; <= T: back to back").range(0.0, 600.0);
   s.add_bool("publish_samples", true, "irl: publish learning/samples");
@@ -28,7 +53,7 @@ config::Schema ControllerParams::schema()
 ControllerParams ControllerParams::from(const config::ParameterSet& p)
 {
   ControllerParams c;
-  c.kind = p.get_string("kind");
+  c.kind = control::parse_controller_kind(p.get_string("kind"));
   c.policy_file = p.get_path("policy_file");
   c.basis = p.get_string("basis");
   c.basis_params = p.get_double_list("basis_params");
@@ -39,6 +64,12 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
   }
   c.q_diag = p.get_double_list("q_diag");
   c.r_diag = p.get_double_list("r_diag");
+  c.tracking_q_diag = p.get_double_list("tracking_cost.q_diag");
+  c.tracking_r_diag = p.get_double_list("tracking_cost.r_diag");
+  c.feedforward.mode = control::parse_feedforward_mode(p.get_string("feedforward"));
+  c.feedforward.preview = p.get_double("feedforward_preview");
+  c.feedforward.speed_margin = p.get_double("feedforward_speed_margin");
+  c.feedforward.rate_margin = p.get_double("feedforward_rate_margin");
   c.sample_interval = p.get_double("sample_interval");
   c.sample_spacing = p.get_double("sample_spacing");
   c.publish_samples = p.get_bool("publish_samples");
@@ -47,7 +78,8 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
   if (c.state_timeout <= c.control_period) throw p.error("state_timeout", "must be longer than control_period");
   c.heading_source = p.get_string("heading_source");
   c.max_step_gap = p.get_double("max_step_gap");
-  if (!c.policy_file.empty() && c.kind != "irl") throw p.error("policy_file", "only the irl kind flies a policy file");
+  if (!c.policy_file.empty() && c.kind != control::ControllerKind::kIrl)
+    throw p.error("policy_file", "only the irl kind flies a policy file");
   return c;
 }
 

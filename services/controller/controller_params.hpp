@@ -6,16 +6,23 @@
 
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
+#include "control/controller_factory.hpp"
+#include "control/feedforward.hpp"
 
 namespace curvetrack::controller {
 
 struct ControllerParams {
-  std::string kind = "irl";           // irl | plos | nlgl | bs
+  control::ControllerKind kind = control::ControllerKind::kIrl;
   std::string policy_file;            // irl: policy YAML flown from the start (version 0); "" = initial
   std::string basis = "trig9";        // irl without policy_file: basis of the LQR initial policy
   std::vector<double> basis_params{50.0};
-  std::vector<double> q_diag{1.0, 1.0, 1.0};  // cost of the initial policy and of the baselines' cost rate
+  std::vector<double> q_diag{1.0, 1.0, 1.0};  // cost the LQR initial policy is designed for
   std::vector<double> r_diag{1.0, 1.0};
+  // The yardstick of control/tracking's cost_rate, the same for every kind (Table 1: I3, I2); a
+  // learned policy's own cost (which its IRL samples integrate) may differ.
+  std::vector<double> tracking_q_diag{1.0, 1.0, 1.0};
+  std::vector<double> tracking_r_diag{1.0, 1.0};
+  control::FeedforwardParams feedforward;  // u_bar for every kind
   double sample_interval = 0.1;       // IRL interval T [s]
   double sample_spacing = 0.0;        // time between sample starts [s]; <= T: back to back
   bool publish_samples = true;        // irl only

@@ -29,7 +29,8 @@ int main(int argc, char** argv)
     controller::OnboardController logic(params, policy);
     dds::Node node(service::node_options(args));
     controller::ControllerNode service(node, use_sim_time, std::move(logic));
-    curvetrack::service::log::info() << node.fully_qualified_name() << " kind " << params.kind
+    curvetrack::service::log::info() << node.fully_qualified_name() << " kind "
+                                     << curvetrack::control::to_string(params.kind)
                                      << (policy ? " policy " + params.policy_file : std::string())
                                      << (use_sim_time ? " (sim time)" : "");
     service.run();

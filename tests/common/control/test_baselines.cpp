@@ -18,13 +18,16 @@ ControlContext on_path_context(const path::Path& p, double s, Eigen::Vector3d e 
   c.vehicle = pose_from_error(e, c.vtp);
   c.v_d = 19.0;
   c.path = &p;
+  c.u_bar = feedforward(c.v_d, c.vtp.kappa);
+  c.airspeed = c.v_d;
+  c.ground_velocity = c.v_d * Eigen::Vector2d(std::cos(c.vehicle.psi), std::sin(c.vehicle.psi));
   return c;
 }
 
 TEST(Baselines, OnThePathAtTheVtpEachCommandsTheFeedForward)
 {
   const path::Path p = straight_east();
-  for (const std::string kind : {"plos", "nlgl", "bs"}) {
+  for (const std::string& kind : baseline_kinds()) {
     auto c = make_baseline(kind, InputBox{});
     const ControlCommand cmd = c->compute(on_path_context(p, 700.0));
     EXPECT_NEAR(cmd.u_v, 19.0, 1e-6) << kind;
@@ -36,7 +39,7 @@ TEST(Baselines, OnThePathAtTheVtpEachCommandsTheFeedForward)
 TEST(Baselines, SteerBackTowardsThePathAndStayInTheBox)
 {
   const path::Path p = straight_east();
-  for (const std::string kind : {"plos", "nlgl", "bs"}) {
+  for (const std::string& kind : baseline_kinds()) {
     auto c = make_baseline(kind, InputBox{});
     // 30 m left of the path heading along it: every law must turn right (u_w < 0).
     const ControlCommand left = c->compute(on_path_context(p, 700.0, {0.0, 30.0, 0.0}));

@@ -16,6 +16,7 @@ std::vector<std::unique_ptr<CriticBasis>> all_bases()
   out.push_back(make_basis("paper9"));
   out.push_back(make_basis("quadratic6"));
   out.push_back(make_basis("trig9", {50.0}));
+  out.push_back(make_basis("trig10", {50.0}));
   return out;
 }
 
@@ -63,6 +64,24 @@ TEST(CriticBasis, Trig9IsContinuousAcrossPlusMinusPiAndPaper9IsNot)
   const Eigen::Vector3d a(10.0, -20.0, kPi - 1e-9), b(10.0, -20.0, -kPi + 1e-9);
   EXPECT_NEAR((trig->features(a) - trig->features(b)).norm(), 0.0, 1e-7);
   EXPECT_GT((paper->features(a) - paper->features(b)).norm(), 1.0);
+}
+
+TEST(CriticBasis, Trig10IsTrig9PlusTheCubedHeadingTerm)
+{
+  const auto nine = make_basis("trig9", {40.0});
+  const auto ten = make_basis("trig10", {40.0});
+  ASSERT_EQ(ten->size(), 10);
+  for (const Eigen::Vector3d& e :
+       {Eigen::Vector3d(3, -4, 0.2), Eigen::Vector3d(-30, 12, -2.9), Eigen::Vector3d(0, 0, kPi)}) {
+    const Eigen::VectorXd f = ten->features(e);
+    EXPECT_TRUE(f.head(9).isApprox(nine->features(e))) << e.transpose();
+    const double c = 1.0 - std::cos(e.z());
+    EXPECT_DOUBLE_EQ(f[9], c * c * c);
+  }
+  // Flat near the path (psi^6 / 8): it leaves the near-field quadratic alone.
+  EXPECT_LT(ten->features(Eigen::Vector3d(0, 0, 0.1))[9], 2e-7);
+  EXPECT_EQ(ten->feature_names().back(), "(1-cos(psi))^3");
+  EXPECT_THROW(make_basis("trig10"), std::invalid_argument);
 }
 
 TEST(CriticBasis, UnknownNamesAndWrongParametersAreRefused)

@@ -71,7 +71,7 @@ msg::Policy policy_message(std::uint32_t version, const Eigen::VectorXd& W, cons
 controller::ControllerParams params(const std::string& kind = "irl")
 {
   controller::ControllerParams p;
-  p.kind = kind;
+  p.kind = control::parse_controller_kind(kind);
   return p;
 }
 
@@ -430,7 +430,7 @@ TEST(OnboardController, PolicySwitchDropsTheOpenInterval)
 
 TEST(OnboardController, EveryKindConvergesOnTheKinematicModelWithinTheBox)
 {
-  for (const std::string kind : {"irl", "plos", "nlgl", "bs"}) {
+  for (const std::string& kind : control::controller_kinds()) {
     controller::OnboardController c(params(kind));
     ASSERT_EQ(c.set_path(path_message()), "") << kind;
     const FlightResult r = fly(c, Eigen::Vector3d(0.0, 30.0, 0.3), 200.0, 60.0);
@@ -440,6 +440,53 @@ TEST(OnboardController, EveryKindConvergesOnTheKinematicModelWithinTheBox)
     EXPECT_LT(r.final_abs_y_e, 5.0) << kind;
     if (kind == "irl") EXPECT_EQ(r.samples, 599) << kind;  // 60 s / 0.1 s, the last interval still open
     else EXPECT_EQ(r.samples, 0) << kind;
+  }
+}
+
+TEST(OnboardController, WindAwareFeedForwardHoldsTheGroundTrackInTheEstimatedWind)
+{
+  const path::PathPoint p0 = training_path().at(0.0);
+  const Eigen::Vector2d tangent(std::cos(p0.psi), std::sin(p0.psi));
+  msg::VehicleState s = state(0.0, p0.x, p0.y, p0.psi);
+  s.wind_x(3.0 * tangent.x());  // a 3 m/s tail wind
+  s.wind_y(3.0 * tangent.y());
+  controller::ControllerParams wind_aware = params("plos");
+  wind_aware.feedforward.mode = control::FeedforwardMode::kWindAware;
+  for (const bool aware : {false, true}) {
+    controller::OnboardController c(aware ? wind_aware : params("plos"));
+    ASSERT_EQ(c.set_path(path_message()), "");
+    const auto out = c.on_state(s);
+    ASSERT_TRUE(out.has_value());
+    const double v_d = path_message().v_d();
+    EXPECT_NEAR(out->tracking.u_bar_v(), aware ? v_d - 3.0 : v_d, 1e-9) << aware;
+    EXPECT_NEAR(out->tracking.u_bar_w(), aware ? p0.kappa * v_d * v_d / (v_d - 3.0) : p0.kappa * v_d, 1e-9) << aware;
+  }
+  // An unknown (non-finite) wind counts as still air.
+  s.wind_x(std::numeric_limits<double>::quiet_NaN());
+  s.wind_y(std::numeric_limits<double>::quiet_NaN());
+  controller::OnboardController c(wind_aware);
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const auto out = c.on_state(s);
+  ASSERT_TRUE(out.has_value());
+  EXPECT_NEAR(out->tracking.u_bar_v(), path_message().v_d(), 1e-9);
+}
+
+TEST(OnboardController, EveryKindReportsTheTrackingCostYardstick)
+{
+  // 10 m off the path: cost_rate = q_y y_e^2 (+ the input term) with tracking_cost's Q for every kind.
+  const path::PathPoint p0 = training_path().at(0.0);
+  const double nx = -std::sin(p0.psi), ny = std::cos(p0.psi);
+  for (const std::string& kind : control::controller_kinds()) {
+    controller::ControllerParams a = params(kind), b = params(kind);
+    b.tracking_q_diag = {1.0, 4.0, 1.0};
+    controller::OnboardController ca(a), cb(b);
+    ASSERT_EQ(ca.set_path(path_message()), "");
+    ASSERT_EQ(cb.set_path(path_message()), "");
+    const auto oa = ca.on_state(state(0.0, p0.x + 10 * nx, p0.y + 10 * ny, p0.psi));
+    const auto ob = cb.on_state(state(0.0, p0.x + 10 * nx, p0.y + 10 * ny, p0.psi));
+    ASSERT_TRUE(oa && ob) << kind;
+    const double y2 = oa->tracking.y_e() * oa->tracking.y_e();
+    EXPECT_NEAR(ob->tracking.cost_rate() - oa->tracking.cost_rate(), 3.0 * y2, 1e-6 * y2) << kind;
   }
 }
 
