@@ -26,6 +26,7 @@ void EpisodeSettings::validate() const
   }
   require(sample_spacing >= 0.0 && std::isfinite(sample_spacing), "sample_spacing must be >= 0");
   if (const std::string why = cost.validation_error(); !why.empty()) throw std::invalid_argument("episode: " + why);
+  feedforward.validate();
 }
 
 EpisodeRunner::EpisodeRunner(const path::Path& path, model::KinematicModel model) : path_(path), model_(model) {}
@@ -60,6 +61,7 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
   double sample_rho = 0.0;
 
   double t = 0.0;
+  double airspeed = st.v_d;  // what the vehicle flies: the last command (no lag in (46))
   for (long k = 0; k < steps; ++k) {
     t = k * st.dt;
     vtp = vtp_at(t, at_end);
@@ -69,7 +71,11 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     ctx.vtp = vtp;
     ctx.v_d = st.v_d;
     ctx.path = &path_;
+    ctx.u_bar = control::feedforward(st.feedforward, path_, vtp, st.v_d, Eigen::Vector2d::Zero(), controller.box());
+    ctx.airspeed = airspeed;
+    ctx.ground_velocity = Eigen::Vector2d(airspeed * std::cos(pose.psi), airspeed * std::sin(pose.psi));
     const control::ControlCommand cmd = controller.compute(ctx);
+    airspeed = cmd.u_v;
     const Eigen::Vector3d e = cmd.error;
     if (std::abs(e.x()) > st.cut_radius || std::abs(e.y()) > st.cut_radius) {
       out.cut = true;

@@ -9,6 +9,7 @@
 
 #include "control/controller.hpp"
 #include "control/cost.hpp"
+#include "control/feedforward.hpp"
 #include "learning/irl_sample.hpp"
 #include "model/kinematic_model.hpp"
 #include "path/path.hpp"
@@ -22,6 +23,7 @@ struct EpisodeSettings {
   double s0 = 0.0;                        // VTP arc length at t = 0 [m]
   Eigen::Vector3d e0 = Eigen::Vector3d::Zero();  // initial Frenet error at the VTP
   control::CostWeights cost;              // for the cost column, J and rho
+  control::FeedforwardParams feedforward;                         // the controllers' common u_bar (paper by default)
   double cost_horizon = std::numeric_limits<double>::infinity();  // J integrates over [0, min(horizon, end)]
   double cut_radius = std::numeric_limits<double>::infinity();    // stop when |x_e| or |y_e| exceeds it
   double y_tolerance = 2.0;               // "on the path": |y_e| < y_tolerance [m]

@@ -27,6 +27,8 @@ void LeastSquaresParams::validate() const
   if (!(max_condition > 1.0)) throw std::invalid_argument("least squares: max_condition must be > 1");
   if (!(min_samples_per_weight >= 1.0)) throw std::invalid_argument("least squares: min_samples_per_weight must be >= 1");
   if (!(ridge >= 0.0) || !std::isfinite(ridge)) throw std::invalid_argument("least squares: ridge must be >= 0");
+  if (!(rho_scale >= 0.0) || !std::isfinite(rho_scale))
+    throw std::invalid_argument("least squares: rho_scale must be >= 0");
 }
 
 void bellman_regressor(const control::CriticBasis& basis, const std::vector<IrlSample>& batch, Eigen::MatrixXd& A, Eigen::VectorXd& rho)
@@ -105,6 +107,15 @@ EvaluationResult evaluate_least_squares(const control::CriticBasis& basis, const
   Eigen::MatrixXd A;
   Eigen::VectorXd rho;
   bellman_regressor(basis, batch, A, rho);
+  const Eigen::MatrixXd A_raw = params.rho_scale > 0.0 ? A : Eigen::MatrixXd();
+  const Eigen::VectorXd rho_raw = params.rho_scale > 0.0 ? rho : Eigen::VectorXd();
+  if (params.rho_scale > 0.0) {
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      const double w = sample_weight(rho[i], params.rho_scale);
+      A.row(i) *= w;
+      rho[i] *= w;
+    }
+  }
   // Equilibrate columns so the condition number measures collinearity, not feature units.
   Eigen::VectorXd scale = A.colwise().norm().transpose();
   for (int j = 0; j < n; ++j)
@@ -137,8 +148,15 @@ EvaluationResult evaluate_least_squares(const control::CriticBasis& basis, const
     out.reason = "least squares produced non-finite weights";
     out.weights = W;
   }
-  out.relative_residual = relative_residual(A, rho, out.weights);
+  // The residual of the plain Bellman equation (comparable across weightings).
+  out.relative_residual =
+      params.rho_scale > 0.0 ? relative_residual(A_raw, rho_raw, out.weights) : relative_residual(A, rho, out.weights);
   return out;
+}
+
+double sample_weight(double rho, double rho_scale)
+{
+  return rho_scale > 0.0 ? 1.0 / (1.0 + std::abs(rho) / rho_scale) : 1.0;
 }
 
 bool weights_converged(const Eigen::VectorXd& W_old, const Eigen::VectorXd& W_new, double tol) { return (W_new - W_old).norm() < tol; }

@@ -30,6 +30,10 @@ struct LeastSquaresParams {
   double min_samples_per_weight = 2.0;
   // Tikhonov term lambda ||W - W_prev||^2 (in equilibrated units); 0 = plain least squares.
   double ridge = 0.0;
+  // > 0: relative weighting, each sample's residual divided by (1 + |rho_i| / rho_scale). Without
+  // it the few samples of large transients (rho ~ 1e3) decide the fit and the near field
+  // (rho ~ 1e-2), which the policy flies on the path, is fit to what is left (docs/method.md).
+  double rho_scale = 0.0;
   void validate() const;
 };
 
@@ -41,6 +45,9 @@ struct EvaluationResult {
   double relative_residual = 0.0;            // ||rho + A W|| / ||rho|| at the returned weights
   std::size_t samples = 0;
 };
+
+// The weight of sample i in the least-squares fit: 1, or 1 / (1 + |rho_i| / rho_scale).
+double sample_weight(double rho, double rho_scale);
 
 // The regressor A (rows d sigma_i') and rho of a batch.
 void bellman_regressor(const control::CriticBasis& basis, const std::vector<IrlSample>& batch, Eigen::MatrixXd& A, Eigen::VectorXd& rho);

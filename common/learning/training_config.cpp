@@ -66,6 +66,8 @@ TrainingConfig load_training_config(const std::string& file)
   if (!(s.least_squares.max_condition > 1.0)) f.fail("max_condition", "must be > 1");
   s.least_squares.ridge = f.number("ridge", s.least_squares.ridge);
   if (!(s.least_squares.ridge >= 0.0)) f.fail("ridge", "must be >= 0");
+  s.least_squares.rho_scale = f.number("rho_scale", s.least_squares.rho_scale);
+  if (!(s.least_squares.rho_scale >= 0.0)) f.fail("rho_scale", "must be >= 0 (0 = unweighted)");
   s.batch_size = static_cast<int>(f.integer("batch_size", s.batch_size));
   if (s.batch_size < 1) f.fail("batch_size", "must be >= 1");
   s.dt = f.number("dt", s.dt);

@@ -10,6 +10,7 @@
 //   passes: 1                         #   applications of (44) per batch
 //   max_condition: 1.0e6              # least squares: refuse a batch above this condition number
 //   ridge: 0.0                        #   Tikhonov pull towards the previous weights
+//   rho_scale: 0.0                    #   > 0: residuals weighted 1 / (1 + |rho| / rho_scale)
 //   batch_size: 200                   # samples N per evaluation
 //   interval: 0.1                     # IRL interval T [s]
 //   sample_spacing: 0.5               # time between sample starts in an episode [s]

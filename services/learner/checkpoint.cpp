@@ -55,6 +55,21 @@ void save_checkpoint(const Checkpoint& c, const std::string& file)
   y << YAML::Key << "box" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "v_min" << YAML::Value << c.box.v_min
     << YAML::Key << "v_max" << YAML::Value << c.box.v_max << YAML::Key << "w_max" << YAML::Value << c.box.w_max << YAML::EndMap;
   y << YAML::Key << "delta_history" << YAML::Value << YAML::Flow << c.delta_history;
+  if (c.safeguard) {
+    const auto& g = *c.safeguard;
+    auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+    y << YAML::Key << "safeguard" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "incumbent" << YAML::Value << YAML::Flow << vec(g.incumbent);
+    y << YAML::Key << "incumbent_fit" << YAML::Value << YAML::Flow << vec(g.incumbent_fit);
+    y << YAML::Key << "samples" << YAML::Value << g.score.samples;
+    y << YAML::Key << "cost" << YAML::Value << g.score.cost;
+    y << YAML::Key << "tracking_samples" << YAML::Value << g.score.tracking_samples;
+    y << YAML::Key << "tracking_rate" << YAML::Value << g.score.tracking_rate;
+    y << YAML::Key << "step" << YAML::Value << g.step;
+    y << YAML::Key << "accepted" << YAML::Value << g.accepted;
+    y << YAML::Key << "refused" << YAML::Value << g.refused;
+    y << YAML::EndMap;
+  }
   y << YAML::EndMap;
   write_file_atomically(file, std::string("# curvetrack-learner checkpoint\n") + y.c_str() + "\n");
 }
@@ -91,6 +106,29 @@ std::optional<Checkpoint> load_checkpoint(const std::string& file)
     const YAML::Node box = need("box");
     c.box = InputBox{box["v_min"].as<double>(), box["v_max"].as<double>(), box["w_max"].as<double>()};
     if (root["delta_history"]) c.delta_history = root["delta_history"].as<std::vector<double>>();
+    if (const YAML::Node g = root["safeguard"]) {
+      auto vec = [&](const char* key) {
+        const auto v = g[key].as<std::vector<double>>();
+        for (double x : v)
+          if (!std::isfinite(x))
+            throw InputError(file, std::string("safeguard.") + key, g[key].Mark().line + 1, "non-finite weight");
+        return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+      };
+      learning::SafeguardedImprovement::State s;
+      s.incumbent = vec("incumbent");
+      s.incumbent_fit = vec("incumbent_fit");
+      if (s.incumbent.size() != s.incumbent_fit.size())
+        throw InputError(file, "safeguard.incumbent_fit", g["incumbent_fit"].Mark().line + 1,
+                         "size differs from safeguard.incumbent");
+      s.score.samples = g["samples"].as<std::size_t>();
+      s.score.cost = g["cost"].as<double>();
+      s.score.tracking_samples = g["tracking_samples"].as<std::size_t>();
+      s.score.tracking_rate = g["tracking_rate"].as<double>();
+      s.step = g["step"].as<double>();
+      s.accepted = g["accepted"].as<int>();
+      s.refused = g["refused"].as<int>();
+      c.safeguard = s;
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(file, "", e.mark.line + 1, std::string("damaged checkpoint: ") + e.msg);
   }

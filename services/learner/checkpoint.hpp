@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/input_box.hpp"
+#include "learning/safeguarded_improvement.hpp"
 
 namespace curvetrack::learner {
 
@@ -25,6 +26,7 @@ struct Checkpoint {
   double v_d = 0.0;
   InputBox box;
   std::vector<double> delta_history;
+  std::optional<learning::SafeguardedImprovement::State> safeguard;  // safeguarded improvement
 };
 
 // Throws InputError if the file cannot be written.

@@ -2,12 +2,41 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
+
+#include "core/angles.hpp"
 
 #include "time/time_point.hpp"
 
 namespace curvetrack::learner {
 
 namespace msg = curvetrack_msgs::msg;
+
+namespace {
+// splitmix64: the air of start n is a pure function of (seed, n).
+std::uint64_t mix(std::uint64_t z)
+{
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+double unit(std::uint64_t z) { return static_cast<double>(mix(z) >> 11) * 0x1.0p-53; }
+}  // namespace
+
+void EpisodeAir::validate() const
+{
+  if (!(std::isfinite(wind_min) && std::isfinite(wind_max) && wind_min >= 0.0 && wind_max >= wind_min &&
+        wind_max <= 40.0))
+    throw std::invalid_argument("episode air: need 0 <= wind_min <= wind_max <= 40 m/s");
+  if (gusts > 2) throw std::invalid_argument("episode air: gusts must be 0 (none), 1 (light) or 2 (moderate)");
+}
+
+void EpisodeScheduler::set_air(std::optional<EpisodeAir> air)
+{
+  if (air) air->validate();
+  air_ = air;
+}
 
 EpisodeScheduler::EpisodeScheduler(learning::StartBox starts, double episode_duration, double cut_radius, std::uint64_t seed,
                                    double reset_retry, std::uint32_t first_episode)
@@ -81,6 +110,7 @@ void EpisodeScheduler::restart_starts()
     const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(name) * 0x9E3779B97F4A7C15ull);
     v.sampler = std::make_unique<learning::StartSampler>(*v.path, starts_, vehicle_seed);
     v.want_new = true;
+    v.start_index = 0;
   }
 }
 
@@ -103,16 +133,33 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
       c.y_e(start.e0.y());
       c.psi_e(start.e0.z());
       c.airspeed(v.v_d);
-      v.command = c;
+      v.commands.clear();
+      if (air_) {
+        // Keyed on the vehicle and the start's index, apart from the starts' own stream.
+        const std::uint64_t key =
+            mix(seed_ ^ (std::hash<std::string>{}(name)*0x9E3779B97F4A7C15ull)) + v.start_index * 4;
+        const double speed = air_->wind_min + (air_->wind_max - air_->wind_min) * unit(key);
+        const double direction = 2.0 * kPi * unit(key + 1);
+        msg::SimCommand w;
+        w.kind(4);  // SET_WIND: steady now, gusts of this seed from the reset that follows
+        w.vehicle(name);
+        w.wind_x(speed * std::cos(direction));
+        w.wind_y(speed * std::sin(direction));
+        w.gusts(air_->gusts);
+        w.seed(static_cast<std::uint32_t>(mix(key + 2) | 1u));  // 0 means "the sim's own": never sent
+        v.commands.push_back(w);
+      }
+      ++v.start_index;
+      v.commands.push_back(c);
       v.requested = c.episode();
       v.acknowledged = false;
       v.want_new = false;
       v.sent = now;
       ++started_;
-      out.push_back(c);
+      out.insert(out.end(), v.commands.begin(), v.commands.end());
     } else if (!v.acknowledged && now - v.sent >= reset_retry_) {
       v.sent = now;
-      out.push_back(v.command);
+      out.insert(out.end(), v.commands.begin(), v.commands.end());
     }
   }
   return out;

@@ -3,6 +3,11 @@
 // runs from the sim's EpisodeStart (t_r) and ends after episode_duration of sim time or when a
 // sample shows |x_e| or |y_e| > cut_radius; then the next one starts. A reset that the sim does
 // not acknowledge within reset_retry (wall time) is sent again.
+//
+// With an EpisodeAir, every reset is preceded by a SET_WIND: a steady wind of random direction and
+// a speed in [wind_min, wind_max], and a gust level with a seed of that start's own, so the n-th
+// episode after restart_starts() flies the same start in the same air for every policy version
+// (common random numbers for the safeguarded improvement: learning/safeguarded_improvement.hpp).
 #pragma once
 
 #include <chrono>
@@ -21,6 +26,14 @@
 #include "path/path.hpp"
 
 namespace curvetrack::learner {
+
+// The air of the training episodes (flight learning on the 6-DOF sim).
+struct EpisodeAir {
+  double wind_min = 0.0;   // [m/s]
+  double wind_max = 0.0;   // [m/s]
+  std::uint8_t gusts = 0;  // SimCommand.gusts: 0 none, 1 light, 2 moderate
+  void validate() const;   // throws std::invalid_argument
+};
 
 class EpisodeScheduler {
  public:
@@ -41,6 +54,8 @@ class EpisodeScheduler {
   void restart_starts();
   // Episodes requested from now on last this long (the admissibility probe flies longer ones).
   void set_episode_duration(double seconds) { episode_duration_ = seconds; }
+  // Every new episode from now on starts in this air (nullopt: the sim's own, as configured).
+  void set_air(std::optional<EpisodeAir> air);
   // While held, due() starts no new episode (the learner waits for the controller to fly a newly
   // published version before restarting the starts: reproducible batches).
   void hold(bool held) { held_ = held; }
@@ -62,7 +77,8 @@ class EpisodeScheduler {
     bool want_new = true;         // the next due() starts a new episode
     std::int64_t start_ns = 0;    // t_r of the acknowledged episode
     WallTime sent{};
-    curvetrack_msgs::msg::SimCommand command;
+    std::vector<curvetrack_msgs::msg::SimCommand> commands;  // the episode's SET_WIND (if any) and reset
+    std::uint64_t start_index = 0;                           // starts drawn since the last restart (the air's stream)
   };
 
   learning::StartBox starts_;
@@ -75,6 +91,7 @@ class EpisodeScheduler {
   std::uint64_t started_ = 0;
   std::uint64_t cut_ = 0;
   bool held_ = false;
+  std::optional<EpisodeAir> air_;
 };
 
 }  // namespace curvetrack::learner

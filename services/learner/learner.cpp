@@ -17,6 +17,7 @@ PolicyLearner::PolicyLearner(LearnerParams params)
 {
   cost_.Q = Eigen::Vector3d(params_.q_diag[0], params_.q_diag[1], params_.q_diag[2]).asDiagonal();
   cost_.r = Eigen::Vector2d(params_.r_diag[0], params_.r_diag[1]);
+  if (params_.safeguarded) safeguard_.emplace(params_.safeguard);
 }
 
 void PolicyLearner::start(double v_d, const InputBox& box, const std::optional<Checkpoint>& resume,
@@ -36,6 +37,11 @@ void PolicyLearner::start(double v_d, const InputBox& box, const std::optional<C
     last_delta_ = resume->delta;
     last_residual_ = resume->residual;
     delta_history_ = resume->delta_history;
+    if (safeguard_ && resume->safeguard) {
+      if (resume->safeguard->incumbent.size() != basis_->size())
+        throw std::invalid_argument("checkpoint safeguard state does not match the learner's basis " + basis_->name());
+      safeguard_->restore(*resume->safeguard);
+    }
   } else if (initial) {
     if (initial->policy.basis->name() != basis_->name() || initial->policy.weights.size() != basis_->size())
       throw std::invalid_argument("initial policy basis " + initial->policy.basis->name() + " does not match the learner's basis " +
@@ -118,7 +124,30 @@ UpdateOutcome PolicyLearner::update()
   }
   refused_in_row_ = 0;
   out.accepted = true;
-  out.delta = (r.weights - W_).norm();
+  Eigen::VectorXd next = r.weights;
+  if (safeguard_) {
+    out.score = learning::score_batch(batch, params_.safeguard.region);
+    const learning::SafeguardedImprovement::Decision d = safeguard_->offer(W_, out.score, r.weights);
+    out.verdict = d.verdict;
+    out.step = d.step;
+    out.reason = d.reason;
+    next = d.next;
+    // The last version of a run is the best verified one, not an untried candidate.
+    if (iteration_ + 1 >= params_.max_iterations) next = safeguard_->incumbent();
+  }
+  out.delta = (next - W_).norm();
+  if (safeguard_) {
+    // No verified improvement is left: the incumbent (the best policy flown) is final.
+    converged_ = out.verdict == learning::SafeguardVerdict::kFinished;
+    W_ = next;
+    ++iteration_;
+    ++version_;
+    last_delta_ = out.delta;
+    last_residual_ = r.relative_residual;
+    delta_history_.push_back(out.delta);
+    batch_.set_version(version_);
+    return out;
+  }
   converged_ = params_.relative_tolerance ? out.delta < params_.tolerance * std::max(r.weights.norm(), 1e-300)
                                           : learning::weights_converged(W_, r.weights, params_.tolerance);
   W_ = r.weights;
@@ -163,6 +192,7 @@ Checkpoint PolicyLearner::checkpoint(std::uint32_t next_episode) const
   c.v_d = v_d_;
   c.box = box_;
   c.delta_history = delta_history_;
+  if (safeguard_) c.safeguard = safeguard_->state();
   return c;
 }
 
@@ -170,7 +200,8 @@ learning::PolicyFile PolicyLearner::policy_file() const
 {
   learning::PolicyFile f;
   f.policy.basis = basis_;
-  f.policy.weights = W_;
+  // Safeguarded: the best verified policy (a candidate in flight is not yet known to be better).
+  f.policy.weights = safeguard_ && safeguard_->has_incumbent() ? safeguard_->incumbent() : W_;
   f.policy.cost = cost_;
   f.policy.box = box_;
   f.v_d = v_d_;

@@ -12,8 +12,8 @@
 #include <optional>
 #include <string>
 
-#include "control/critic_basis.hpp"
 #include "control/cost.hpp"
+#include "control/critic_basis.hpp"
 #include "curvetrack_msgs/IrlSample.h"
 #include "curvetrack_msgs/LearnerStatus.h"
 #include "curvetrack_msgs/Policy.h"
@@ -21,12 +21,17 @@
 #include "learner/learner_params.hpp"
 #include "learning/irl_sample.hpp"
 #include "learning/policy_file.hpp"
+#include "learning/safeguarded_improvement.hpp"
 
 namespace curvetrack::learner {
 
 struct UpdateOutcome {
   bool accepted = false;
-  std::string reason;     // why refused
+  std::string reason;  // why refused (the batch), or why the candidate was refused (safeguarded)
+  // safeguarded: what became of the policy that flew the batch, its score and the next step.
+  std::optional<learning::SafeguardVerdict> verdict;
+  learning::BatchScore score;
+  double step = 0.0;
   double delta = 0.0;
   double condition = 0.0;
   double residual = 0.0;
@@ -64,6 +69,8 @@ class PolicyLearner {
   double last_condition() const { return last_condition_; }
   double last_residual() const { return last_residual_; }
   const std::vector<double>& delta_history() const { return delta_history_; }
+  // safeguarded: the best verified policy so far (nullptr before the first batch / when plain).
+  const learning::SafeguardedImprovement* safeguard() const { return safeguard_ ? &*safeguard_ : nullptr; }
 
   curvetrack_msgs::msg::Policy policy_message() const;
   Checkpoint checkpoint(std::uint32_t next_episode) const;
@@ -98,6 +105,7 @@ class PolicyLearner {
   double last_residual_ = 0.0;
   std::size_t last_batch_ = 0;
   std::vector<double> delta_history_;
+  std::optional<learning::SafeguardedImprovement> safeguard_;
 };
 
 }  // namespace curvetrack::learner

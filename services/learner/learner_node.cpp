@@ -23,6 +23,7 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       diagnostics_(node, "learner"),
       probe_(params.probe)
 {
+  scheduler_.set_air(params.episode_air);
   status_pub_ = node_.create_publisher<msg::LearnerStatus>("/learner/status", dds::QosPreset::reliable(10));
   for (const std::string& v : params_.vehicles) {
     VehicleIo& io = io_[v];
@@ -232,18 +233,28 @@ int LearnerNode::run()
         service::log::warn() << "batch refused (" << o.reason << "), condition " << o.condition;
         continue;
       }
-      char line[256];
+      char line[512];
       std::snprintf(
           line, sizeof line,
           "iteration %d version %u ||dW|| = %.6g samples %zu (total %llu) condition %.3g residual %.3g ETA %.1f s",
           learner_.iteration(), learner_.version(), o.delta, o.samples,
           static_cast<unsigned long long>(learner_.samples_received()), o.condition, o.residual, eta());
+      std::string guard;
+      if (o.verdict) {
+        char g[320];
+        std::snprintf(
+            g, sizeof g,
+            "; batch of version %u %s (cost %.4g per sample, tracking %.4g /s over %zu samples)%s%s, next step %.3g",
+            learner_.version() - 1, learning::to_string(*o.verdict), o.score.cost, o.score.tracking_rate,
+            o.score.tracking_samples, o.reason.empty() ? "" : ": ", o.reason.c_str(), o.step);
+        guard = g;
+      }
       // Checkpoint before publishing: a restarted learner never republishes a version older than
       // one a controller already flies (it would reject it and every later sample would be dropped).
       write_checkpoint();
       publish_policy();
       await_switch();
-      service::log::info(line);
+      service::log::info(std::string(line) + guard);
       publish_status(phase);
       phase = "collecting";
     }

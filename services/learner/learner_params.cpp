@@ -19,6 +19,10 @@ config::Schema LearnerParams::schema()
   s.add_double("max_condition", 1e6, "1", "least squares: refuse a batch above this condition number").greater_than(1.0);
   s.add_double("min_samples_per_weight", 2.0, "1", "least squares: refuse a batch with fewer samples per weight").min(1.0);
   s.add_double("ridge", 0.0, "1", "least squares: Tikhonov pull towards the previous weights").min(0.0);
+  s.add_double(
+       "rho_scale", 0.0, "1",
+       "least squares: > 0 weighs each residual 1 / (1 + |rho| / rho_scale) (near field not swamped by transients)")
+      .min(0.0);
   s.add_int("batch_size", 200, "1", "samples N per policy evaluation").range(1, 1000000);
   s.add_int("max_iterations", 30, "1", "policy iterations before stopping").range(1, 100000);
   s.add_double("tolerance", 1e-3, "1", "converged when ||W(k+1) - W(k)|| < tolerance").greater_than(0.0);
@@ -46,6 +50,26 @@ config::Schema LearnerParams::schema()
   s.add_double("probe.duration", probe.duration, "s", "training: sim time of one probe episode").greater_than(0.0);
   s.add_double("probe.y_tolerance", probe.y_tolerance, "m", "probe: converged when |y_e| stays below this ...").greater_than(0.0);
   s.add_double("probe.hold", probe.hold, "s", "... for the last probe.hold seconds of the episode (< probe.duration)").greater_than(0.0);
+  s.add_string("improvement", "plain",
+               "plain: the fitted critic's policy is the next version; safeguarded: a candidate kept only if its batch "
+               "costs less and tracks no worse")
+      .one_of({"plain", "safeguarded"});
+  const learning::SafeguardParams g;
+  s.add_double("safeguard.initial_step", g.initial_step, "1", "safeguarded: first candidate's step towards the fit")
+      .range(1e-6, 1.0);
+  s.add_double("safeguard.min_step", g.min_step, "1", "safeguarded: below this step the incumbent is final")
+      .range(1e-6, 1.0);
+  s.add_double("safeguard.tracking_tolerance", g.tracking_tolerance, "1",
+               "safeguarded: relative slack on the tracking-region cost rate")
+      .range(0.0, 10.0);
+  s.add_double_list("safeguard.tracking_region", {g.region.x_e, g.region.y_e, g.region.psi_e}, "m, m, rad",
+                    "safeguarded: |x_e|, |y_e|, |psi_e| of the path-following samples")
+      .size(3)
+      .greater_than(0.0);
+  s.add_double_list("episode_wind", {}, "m/s",
+                    "training: [min, max] steady wind speed of each episode, random direction; empty = the sim's wind");
+  s.add_string("episode_gusts", "none", "training with episode_wind: Dryden gusts of each episode (own seed per start)")
+      .one_of({"none", "light", "moderate"});
   return s;
 }
 
@@ -74,6 +98,7 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
   l.least_squares.max_condition = p.get_double("max_condition");
   l.least_squares.min_samples_per_weight = p.get_double("min_samples_per_weight");
   l.least_squares.ridge = p.get_double("ridge");
+  l.least_squares.rho_scale = p.get_double("rho_scale");
   l.batch_size = static_cast<int>(p.get_int("batch_size"));
   const int basis_size = control::make_basis(l.basis, l.basis_params)->size();
   if (l.rule == learning::UpdateRule::least_squares && l.batch_size < l.least_squares.min_samples_per_weight * basis_size)
@@ -104,6 +129,31 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
   l.probe.hold = p.get_double("probe.hold");
   l.probe.cut_radius = l.cut_radius;
   if (!(l.probe.hold < l.probe.duration)) throw p.error("probe.hold", "must be shorter than probe.duration");
+  l.safeguarded = p.get_string("improvement") == "safeguarded";
+  l.safeguard.initial_step = p.get_double("safeguard.initial_step");
+  l.safeguard.min_step = p.get_double("safeguard.min_step");
+  if (!(l.safeguard.min_step <= l.safeguard.initial_step))
+    throw p.error("safeguard.min_step", "must not exceed safeguard.initial_step");
+  l.safeguard.tracking_tolerance = p.get_double("safeguard.tracking_tolerance");
+  const std::vector<double>& region = p.get_double_list("safeguard.tracking_region");
+  l.safeguard.region = learning::TrackingRegion{region[0], region[1], region[2]};
+  if (l.safeguarded && !l.fixed_starts)
+    throw p.error(
+        "improvement",
+        "safeguarded needs fixed_starts: true (a candidate is compared with the incumbent on the same starts)");
+  const std::vector<double>& wind = p.get_double_list("episode_wind");
+  if (!wind.empty()) {
+    if (wind.size() != 2 || !(wind[0] >= 0.0 && wind[1] >= wind[0] && wind[1] <= 40.0))
+      throw p.error("episode_wind", "expected [min, max] with 0 <= min <= max <= 40 m/s");
+    EpisodeAir air;
+    air.wind_min = wind[0];
+    air.wind_max = wind[1];
+    const std::string g = p.get_string("episode_gusts");
+    air.gusts = g == "light" ? 1 : g == "moderate" ? 2 : 0;
+    l.episode_air = air;
+  } else if (!p.is_default("episode_gusts")) {
+    throw p.error("episode_gusts", "only applies with episode_wind");
+  }
   return l;
 }
 

@@ -1,13 +1,16 @@
 // Parameters of curvetrack-learner.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
 #include "learner/admissibility_probe.hpp"
+#include "learner/episode_scheduler.hpp"
 #include "learning/policy_evaluation.hpp"
+#include "learning/safeguarded_improvement.hpp"
 #include "learning/tracking_evaluation.hpp"
 
 namespace curvetrack::learner {
@@ -39,6 +42,11 @@ struct LearnerParams {
   double reset_retry = 2.0;                   // [s] wall: resend a reset not acknowledged by sim/episode
   bool exit_when_done = true;                 // exit after convergence / max_iterations
   ProbeSettings probe;                        // training: admissibility probe of the initial policy first
+  // How a fitted critic becomes the next policy: at once (plain policy iteration), or as a
+  // candidate kept only once its own batch shows it better (learning/safeguarded_improvement.hpp).
+  bool safeguarded = false;
+  learning::SafeguardParams safeguard;
+  std::optional<EpisodeAir> episode_air;  // training: the air of each episode (nullopt: the sim's)
 
   static config::Schema schema();
   static LearnerParams from(const config::ParameterSet& p);

@@ -72,6 +72,33 @@ TEST(LeastSquares, RecoversTheExactValueOfALinearPolicy)
   EXPECT_GT(r.condition, 1.0);
 }
 
+TEST(LeastSquares, RelativeWeightingStillRecoversAnExactValueAndReportsThePlainResidual)
+{
+  // Exact samples have a zero residual under any weighting: rho_scale changes which samples decide
+  // an inexact fit, never an exact one.
+  const LinearProblem lp = non_optimal_linear_policy();
+  const auto basis = control::make_basis("quadratic6");
+  auto batch = linear_samples(lp.Ac, lp.M, 60, 0.1, 1);
+  LeastSquaresParams params;
+  params.rho_scale = 0.5;
+  EvaluationResult r = evaluate_least_squares(*basis, Eigen::VectorXd::Zero(6), batch, params);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  const Eigen::VectorXd expected = basis->weights_from_quadratic(lp.P);
+  EXPECT_NEAR((r.weights - expected).norm(), 0.0, 1e-6 * expected.norm());
+  // One corrupted large-cost sample: plain least squares follows it, the weighted fit much less.
+  batch[7].rho *= 50.0;
+  const EvaluationResult plain = evaluate_least_squares(*basis, Eigen::VectorXd::Zero(6), batch, LeastSquaresParams{});
+  r = evaluate_least_squares(*basis, Eigen::VectorXd::Zero(6), batch, params);
+  ASSERT_TRUE(plain.accepted && r.accepted);
+  EXPECT_LT((r.weights - expected).norm(), 0.5 * (plain.weights - expected).norm());
+  EXPECT_GT(r.relative_residual, 0.0);
+  EXPECT_DOUBLE_EQ(sample_weight(2.0, 1.0), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(sample_weight(-2.0, 1.0), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(sample_weight(5.0, 0.0), 1.0);
+  params.rho_scale = -1.0;
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+}
+
 TEST(LeastSquares, RefusesTooFewSamplesAndIllConditionedBatches)
 {
   const LinearProblem lp = non_optimal_linear_policy();

@@ -438,3 +438,150 @@ TEST(EpisodeScheduler, AHeldSchedulerStartsNoEpisodeButResendsAnUnacknowledgedRe
   ASSERT_EQ(next.size(), 1u);
   EXPECT_EQ(next.front().episode(), first.front().episode() + 1);
 }
+
+TEST(EpisodeScheduler, WithEpisodeAirEachResetFollowsAWindOfItsStartAndRepeatsAfterARestart)
+{
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  learner::EpisodeScheduler a(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  learner::EpisodeAir air;
+  air.wind_min = 1.0;
+  air.wind_max = 3.0;
+  air.gusts = 1;
+  a.set_air(air);
+  ASSERT_EQ(a.set_path("/uav1", path_message()), "");
+  const auto first = a.due(t0);
+  ASSERT_EQ(first.size(), 2u);
+  const msg::SimCommand& wind = first[0];
+  EXPECT_EQ(wind.kind(), 4);  // SET_WIND before the reset
+  EXPECT_EQ(first[1].kind(), 1);
+  EXPECT_EQ(wind.vehicle(), "/uav1");
+  const double speed = std::hypot(wind.wind_x(), wind.wind_y());
+  EXPECT_GE(speed, 1.0);
+  EXPECT_LE(speed, 3.0);
+  EXPECT_EQ(wind.gusts(), 1);
+  EXPECT_NE(wind.seed(), 0u);
+  // Unacknowledged: both are sent again, unchanged.
+  const auto retry = a.due(t0 + std::chrono::milliseconds(1500));
+  ASSERT_EQ(retry.size(), 2u);
+  EXPECT_DOUBLE_EQ(retry[0].wind_x(), wind.wind_x());
+  EXPECT_EQ(retry[0].seed(), wind.seed());
+  // The next start flies other air; after restart_starts() the first start flies the first air again.
+  msg::EpisodeStart ack;
+  ack.vehicle("/uav1");
+  ack.episode(1);
+  time::to_idl(time::seconds_to_nanoseconds(1.0), ack.header().stamp());
+  a.on_episode_start(ack);
+  learning::IrlSample s;
+  s.interval = 0.1;
+  ASSERT_TRUE(a.on_sample("/uav1", to_message(s, 1, 7.0)));
+  const auto second = a.due(t0 + std::chrono::seconds(2));
+  ASSERT_EQ(second.size(), 2u);
+  EXPECT_NE(second[0].seed(), wind.seed());
+  EXPECT_NE(second[0].wind_x(), wind.wind_x());
+  a.restart_starts();
+  const auto again = a.due(t0 + std::chrono::seconds(3));
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_DOUBLE_EQ(again[0].wind_x(), wind.wind_x());
+  EXPECT_DOUBLE_EQ(again[0].wind_y(), wind.wind_y());
+  EXPECT_EQ(again[0].seed(), wind.seed());
+  EXPECT_DOUBLE_EQ(again[1].s0(), first[1].s0());
+  // Without air, a reset alone.
+  a.set_air(std::nullopt);
+  air.gusts = 3;
+  EXPECT_THROW(a.set_air(air), std::invalid_argument);
+  air.gusts = 0;
+  air.wind_min = 4.0;
+  EXPECT_THROW(a.set_air(air), std::invalid_argument);
+}
+
+namespace {
+// A batch flown by the learner's current policy whose costs are scaled: a stand-in for a policy
+// that flies worse (factor > 1) or better (< 1) than the fit predicts.
+std::vector<msg::IrlSample> scaled(std::vector<msg::IrlSample> batch, double factor)
+{
+  for (auto& s : batch) s.rho(s.rho() * factor);
+  return batch;
+}
+}  // namespace
+
+TEST(PolicyLearner, SafeguardedKeepsTheIncumbentUntilACandidateFliesBetter)
+{
+  learner::LearnerParams params = small_params();
+  params.safeguarded = true;
+  params.max_iterations = 10;
+  learner::PolicyLearner l(params);
+  l.start(19.0, InputBox{});
+  const Eigen::VectorXd lqr = l.weights();
+  for (const auto& s : fly_samples(l, 6, 3)) l.add_sample(s);
+  learner::UpdateOutcome o = l.update();
+  ASSERT_TRUE(o.accepted) << o.reason;
+  ASSERT_TRUE(o.verdict.has_value());
+  EXPECT_EQ(*o.verdict, learning::SafeguardVerdict::kFirst);
+  EXPECT_DOUBLE_EQ(o.step, 1.0);
+  EXPECT_GT(o.score.samples, 0u);
+  ASSERT_NE(l.safeguard(), nullptr);
+  EXPECT_TRUE(l.safeguard()->incumbent().isApprox(lqr));
+  EXPECT_EQ(l.version(), 2u);
+  // The candidate's batch costs ten times more: refused, the next candidate is half-way.
+  const Eigen::VectorXd candidate = l.weights();
+  for (const auto& s : scaled(fly_samples(l, 6, 3), 10.0)) l.add_sample(s);
+  o = l.update();
+  ASSERT_TRUE(o.accepted) << o.reason;
+  EXPECT_EQ(*o.verdict, learning::SafeguardVerdict::kRefused);
+  EXPECT_DOUBLE_EQ(o.step, 0.5);
+  EXPECT_TRUE(l.weights().isApprox(lqr + 0.5 * (candidate - lqr)));
+  // The policy file holds the incumbent, never an untried candidate.
+  EXPECT_TRUE(l.policy_file().policy.weights.isApprox(lqr));
+  // A checkpoint resumes the safeguard: a resumed learner refuses the same batch the same way.
+  const learner::Checkpoint c = l.checkpoint(9);
+  ASSERT_TRUE(c.safeguard.has_value());
+  const std::string dir = test::make_temp_dir("learner-safeguard");
+  learner::save_checkpoint(c, dir + "/ckpt.yaml");
+  const auto loaded = learner::load_checkpoint(dir + "/ckpt.yaml");
+  ASSERT_TRUE(loaded.has_value() && loaded->safeguard.has_value());
+  EXPECT_DOUBLE_EQ(loaded->safeguard->step, 0.5);
+  EXPECT_TRUE(loaded->safeguard->incumbent.isApprox(lqr, 1e-15));
+  learner::PolicyLearner resumed(params);
+  resumed.start(19.0, InputBox{}, loaded);
+  const auto batch = scaled(fly_samples(l, 6, 3), 10.0);
+  for (const auto& s : batch) {
+    l.add_sample(s);
+    resumed.add_sample(s);
+  }
+  const learner::UpdateOutcome a = l.update(), b = resumed.update();
+  EXPECT_EQ(*a.verdict, *b.verdict);
+  EXPECT_DOUBLE_EQ(a.step, 0.25);
+  EXPECT_TRUE(l.weights().isApprox(resumed.weights(), 1e-12));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(LearnerParams, FlightLearningKeysAreReadAndTheirMisusesAreRefusedByName)
+{
+  const config::Origin o{"learner_flight.yaml", 3};
+  auto refused_naming = [](const config::ParameterSet& p, const std::string& key) {
+    try {
+      learner::LearnerParams::from(p);
+      ADD_FAILURE() << key << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  config::ParameterSet p(learner::LearnerParams::schema());
+  EXPECT_FALSE(learner::LearnerParams::from(p).safeguarded);
+  EXPECT_FALSE(learner::LearnerParams::from(p).episode_air.has_value());
+  p.set("improvement", std::string("safeguarded"), o);
+  refused_naming(p, "improvement");  // needs fixed starts
+  p.set("fixed_starts", true, o);
+  p.set("episode_wind", std::vector<double>{0.0, 3.0}, o);
+  p.set("episode_gusts", std::string("light"), o);
+  const learner::LearnerParams l = learner::LearnerParams::from(p);
+  EXPECT_TRUE(l.safeguarded);
+  ASSERT_TRUE(l.episode_air.has_value());
+  EXPECT_DOUBLE_EQ(l.episode_air->wind_max, 3.0);
+  EXPECT_EQ(l.episode_air->gusts, 1);
+  p.set("episode_wind", std::vector<double>{3.0, 1.0}, o);
+  refused_naming(p, "episode_wind");
+  p.set("episode_wind", std::vector<double>{}, o);
+  refused_naming(p, "episode_gusts");  // gusts without wind
+}
