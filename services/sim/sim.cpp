@@ -135,6 +135,8 @@ std::unique_ptr<aircraft::SimulatedVehicle> Simulator::make_vehicle(std::size_t 
   c.gust_step = std::min(params_.dt, 0.02);
   c.seed = gust_seed;
   c.steady_wind_enu = wind;
+  c.heading_rate_lag = params_.heading_rate_lag;
+  c.airspeed_lag = params_.airspeed_lag;
   return std::make_unique<KinematicVehicle>(c);
 }
 

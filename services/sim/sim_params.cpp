@@ -67,6 +67,12 @@ config::Schema SimParams::schema()
   s.add_double_list("wind.steady", {0.0, 0.0}, "m/s", "steady wind (east, north)").size(2).range(-40.0, 40.0);
   s.add_string("wind.gusts", "none", "Dryden gusts (low-altitude sets of Beard & McLain Table 4.1)")
       .one_of({"none", "light", "moderate"});
+  s.add_double("kinematic.heading_rate_lag", d.heading_rate_lag, "s",
+               "kinematic model: first-order lag of the flown heading rate behind u_w (0 = none, the paper's (46))")
+      .range(0.0, 10.0);
+  s.add_double("kinematic.airspeed_lag", d.airspeed_lag, "s",
+               "kinematic model: first-order lag of the flown airspeed behind u_v (0 = none)")
+      .range(0.0, 30.0);
   s.add_double("fixed_wing.integration_step", d.integration_step, "s", "fixed_wing RK4 step").greater_than(0.0).max(0.05);
   s.add_double("fixed_wing.mass", d.mass, "kg",
                "airframe mass; 0 = the published Aerosonde (13.5 kg); otherwise inertia scales with it")
@@ -148,6 +154,8 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.steady_wind = Eigen::Vector2d(wind[0], wind[1]);
   const std::string& gusts = p.get_string("wind.gusts");
   r.gusts = gusts == "light" ? GustLevel::kLight : gusts == "moderate" ? GustLevel::kModerate : GustLevel::kNone;
+  r.heading_rate_lag = p.get_double("kinematic.heading_rate_lag");
+  r.airspeed_lag = p.get_double("kinematic.airspeed_lag");
   r.integration_step = p.get_double("fixed_wing.integration_step");
   r.mass = p.get_double("fixed_wing.mass");
   if (r.mass != 0.0 && r.mass < 1.0) throw p.error("fixed_wing.mass", "must be 0 (published) or at least 1 kg");

@@ -41,6 +41,8 @@ struct SimParams {
   InputBox box;
   Eigen::Vector2d steady_wind = Eigen::Vector2d::Zero();  // ENU [m/s]
   GustLevel gusts = GustLevel::kNone;
+  double heading_rate_lag = 0.0;               // kinematic: tau_r of the flown heading rate [s], 0 = none
+  double airspeed_lag = 0.0;                   // kinematic: tau_v of the flown airspeed [s], 0 = none
   double integration_step = 0.01;              // fixed_wing RK4 step [s]
   // fixed_wing airframe variant: 0 keeps the published Aerosonde mass (13.5 kg); another mass
   // scales the inertia with it (same shape, lighter build) so slower speeds can be flown.

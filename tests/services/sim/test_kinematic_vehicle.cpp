@@ -91,3 +91,30 @@ TEST(KinematicVehicle, CommandsOutsideTheBoxAreClippedAndCounted)
   EXPECT_EQ(v.truth().clipped_commands, 1u);
   EXPECT_THROW(v.reset({NAN, 0.0, 100.0, 0.0, 19.0}), std::invalid_argument);
 }
+
+TEST(KinematicVehicle, LaggedRatesFollowTheCommandAsFirstOrderResponses)
+{
+  KinematicVehicleConfig c;
+  c.heading_rate_lag = 0.4;
+  c.airspeed_lag = 0.9;
+  KinematicVehicle v(c);
+  v.reset({0.0, 0.0, 100.0, 0.0, 15.0});
+  // A heading-rate step of 0.3 rad/s and an airspeed step to 17 m/s, held for one second.
+  for (int k = 0; k < 50; ++k) v.step(17.0, 0.3, 0.02);
+  auto t = v.truth();
+  EXPECT_NEAR(t.yaw_rate, 0.3 * (1.0 - std::exp(-1.0 / 0.4)), 1e-9);
+  EXPECT_NEAR(t.airspeed, 17.0 - 2.0 * std::exp(-1.0 / 0.9), 1e-9);
+  // The heading is the rate's integral: 0.3 (T - tau (1 - e^{-T/tau})).
+  EXPECT_NEAR(t.psi, 0.3 * (1.0 - 0.4 * (1.0 - std::exp(-1.0 / 0.4))), 1e-6);
+  // Long after the step: the command itself, as without lags.
+  for (int k = 0; k < 1000; ++k) v.step(17.0, 0.3, 0.02);
+  t = v.truth();
+  EXPECT_NEAR(t.yaw_rate, 0.3, 1e-9);
+  EXPECT_NEAR(t.airspeed, 17.0, 1e-9);
+  // A reset starts from rest at the pose's airspeed.
+  v.reset({0.0, 0.0, 100.0, 0.0, 15.0});
+  v.step(15.0, 0.3, 0.02);
+  EXPECT_LT(v.truth().yaw_rate, 0.3 * 0.05);
+  c.heading_rate_lag = -1.0;
+  EXPECT_THROW(KinematicVehicle{c}, std::invalid_argument);
+}
