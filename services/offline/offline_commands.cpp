@@ -1,5 +1,7 @@
 #include "offline_commands.hpp"
 
+#include "offline/fly_command.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -165,13 +167,20 @@ std::vector<double> Options::numbers(const std::string& key, std::size_t expecte
 std::string usage()
 {
   return "usage:\n"
-         "  curvetrack-offline episode --path FILE --controller irl|plos|nlgl|bs\n"
+         "  curvetrack-offline episode --path FILE --controller irl|plos|nlgl|bs|npfg\n"
          "        [--weights w1,...,wn [--basis NAME] [--basis-params p1,...] | --policy FILE]\n"
          "        [--e0 XE,YE,PSIE] [--s0 S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--duration T] --out run.csv\n"
          "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
          "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... "
          "[--basis NAME]]\n"
          "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT]\n"
+         "  curvetrack-offline fly --path FILE [--controller KIND] [--policy FILE] [--sim-params FILE] [--sim-set "
+         "'k:=v;...']\n"
+         "        [--controller-params FILE] [--controller-set 'k:=v;...']\n"
+         "        [--box VMIN,VMAX,WMAX] [--vd V] [--wind E,N] [--gusts none|light|moderate] [--seed S] [--duration "
+         "T]\n"
+         "        [--start OFFSET,HEADING] [--state ekf|perfect] [--model fixed_wing|kinematic] [--csv FILE]\n"
+         "        (the services' sim, estimator and controller in one process, lockstep; prints the flight metrics)\n"
          "  curvetrack-offline COMMAND --help      the command's options in full\n"
          "  (--weights without --basis means paper9; --vd defaults to the policy's, else the path file's v_d;\n"
          "   --box defaults to the policy's, else Table 1: 14,24,0.6; file formats: docs/formats.md)\n";
@@ -241,6 +250,23 @@ std::string command_help(const std::string& command)
            kControllerOptions +
            "  --starts N               number of random starts (default 200)\n"
            "  --seed S                 seed of the starts (default 1)\n";
+  if (command == "fly")
+    return "usage: curvetrack-offline fly --path FILE [options]\n\n"
+           "One flight of the services' loop (the sim's, estimator's and controller's logic classes) in one\n"
+           "process, in the lockstep order; prints the flight metrics (docs/method.md, section 4).\n\n"
+           "options:\n"
+           "  --path FILE              mission path file (docs/formats.md)\n"
+           "  --controller KIND        irl, plos, nlgl, bs or npfg (default: the controller parameters' kind)\n"
+           "  --policy FILE            irl: the policy flown (default: the LQR initial policy)\n"
+           "  --sim-params FILE        curvetrack-sim parameters (ROS 2 params file); --sim-set 'k:=v;...'\n"
+           "  --controller-params FILE curvetrack-controller parameters; --controller-set 'k:=v;...'\n"
+           "  --box VMIN,VMAX,WMAX     input box (default 10,18,0.6, the HIL box); --vd V (default: the path's)\n"
+           "  --wind E,N               steady wind [m/s]; --gusts none|light|moderate; --seed S (default 7)\n"
+           "  --duration T             [s] (default 200); --start OFFSET,HEADING: metres left of the path's\n"
+           "                           start and heading error [rad] (default 30,0.5)\n"
+           "  --state ekf|perfect      the estimator's state (default) or the truth\n"
+           "  --model fixed_wing|kinematic   (default fixed_wing)\n"
+           "  --csv FILE               one row per control step\n";
   return "";
 }
 
@@ -375,7 +401,7 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command_help(command).empty())
-      throw UsageError("unknown command '" + command + "' (expected episode, train or evaluate)");
+      throw UsageError("unknown command '" + command + "' (expected episode, train, evaluate or fly)");
     for (const std::string& a : rest)
       if (a == "--help" || a == "-h") {
         out << command_help(command);
@@ -386,7 +412,12 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
     if (command == "train") return run_train(Options(rest, {"config", "out"}), out);
     if (command == "evaluate")
       return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt"}), out);
-    throw UsageError("unknown command '" + command + "' (expected episode, train or evaluate)");
+    if (command == "fly") {
+      std::vector<std::string> keys;
+      for (const char* const* k = kFlyOptions; *k; ++k) keys.emplace_back(*k);
+      return run_fly(Options(rest, keys), out);
+    }
+    throw UsageError("unknown command '" + command + "' (expected episode, train, evaluate or fly)");
   } catch (const UsageError& e) {
     log.write(service::LogLevel::kError, e.what());
     err << usage();

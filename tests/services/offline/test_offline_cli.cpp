@@ -12,6 +12,7 @@ namespace {
 
 const std::string kSource = CURVETRACK_SOURCE_DIR;
 const std::string kTrainingPath = kSource + "/deploy/paths/training.yaml";
+const std::string kHilPath = kSource + "/deploy/paths/hil.yaml";
 
 struct CliRun {
   int code;
@@ -79,10 +80,11 @@ TEST(OfflineCli, BadArgumentsAndFilesExitWithCode2AndAClearMessage)
   const std::string csv = temp("bad.csv");
   const std::vector<Case> cases = {
       {{}, "usage"},
-      {{"fly"}, "unknown command"},
+      {{"hover"}, "unknown command"},
       {{"episode", "--path", kTrainingPath, "--controller", "irl", "--out", csv}, "exactly one of --policy"},
       {{"episode", "--path", kTrainingPath, "--controller", "pid", "--out", csv}, "--controller"},
-      {{"episode", "--path", kTrainingPath, "--controller", "irl", "--weights", "1,2,3", "--out", csv}, "needs 9 weights"},
+      {{"episode", "--path", kTrainingPath, "--controller", "irl", "--weights", "1,2,3", "--out", csv},
+       "needs 9 weights"},
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--e0", "1,2", "--out", csv}, "--e0"},
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--dt", "fast", "--out", csv}, "--dt"},
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--out", csv, "--out", csv}, "twice"},
@@ -93,6 +95,13 @@ TEST(OfflineCli, BadArgumentsAndFilesExitWithCode2AndAClearMessage)
       {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "0"}, "--starts"},
       {{"train", "--config", "/nonexistent/train.yaml"}, "cannot open"},
       {{"train"}, "--config"},
+      {{"fly", "--path", kHilPath, "--controller", "pid"}, "--controller"},
+      {{"fly", "--path", kHilPath, "--gusts", "strong"}, "--gusts"},
+      {{"fly", "--path", kHilPath, "--controller", "plos", "--policy", kSource + "/deploy/policies/default.yaml"},
+       "--policy only goes"},
+      {{"fly", "--path", kHilPath, "--wind", "3"}, "--wind"},
+      {{"fly", "--path", kHilPath, "--box", "18,10,0.6"}, "--box"},
+      {{"fly", "--path", kHilPath, "--sim-set", "kinematic.airspeed_lag:=-1"}, "kinematic.airspeed_lag"},
   };
   for (const Case& c : cases) {
     const CliRun r = run(c.args);
@@ -174,6 +183,59 @@ TEST(OfflineTrain, WritesAPolicyTheLoaderAccepts)
   const learning::PolicyFile p = learning::load_policy_file(policy);
   EXPECT_EQ(p.policy.basis->name(), "trig9");
   EXPECT_EQ(p.policy.weights.size(), 9);
+}
+
+// The value of one "name value" line of fly's output.
+double metric(const std::string& out, const std::string& name)
+{
+  std::istringstream in(out);
+  for (std::string key; in >> key;) {
+    std::string value;
+    in >> value;
+    if (key == name) return std::stod(value);
+  }
+  ADD_FAILURE() << name << " not in " << out;
+  return NAN;
+}
+
+TEST(OfflineFly, NpfgFliesTheSixDofLoopInWindInsideTheBoxAndReproducibly)
+{
+  const std::string csv = temp("fly.csv");
+  const std::vector<std::string> args = {"fly",
+                                         "--path",
+                                         kHilPath,
+                                         "--controller",
+                                         "npfg",
+                                         "--wind",
+                                         "3,0",
+                                         "--gusts",
+                                         "light",
+                                         "--seed",
+                                         "7",
+                                         "--duration",
+                                         "60",
+                                         "--csv",
+                                         csv,
+                                         "--sim-params",
+                                         kSource + "/deploy/params/sim_flight_training.yaml"};
+  const CliRun r = run(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(metric(r.out, "commands_outside_box"), 0.0);
+  EXPECT_LT(metric(r.out, "y_e_rmse_20"), 3.0) << r.out;
+  EXPECT_LT(metric(r.out, "path_distance_rmse_20"), 2.0) << r.out;
+  EXPECT_GT(metric(r.out, "min_z"), 50.0) << r.out;
+  // Same seed, same flight; another gust seed, another flight.
+  EXPECT_EQ(run(args).out, r.out);
+  std::vector<std::string> other = args;
+  other[10] = "8";
+  EXPECT_NE(run(other).out, r.out);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find("y_e"), std::string::npos) << header;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_GE(rows, 2900);  // 60 s at 50 Hz
 }
 
 }  // namespace
