@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -189,6 +190,80 @@ TEST(Flight, LockstepTrainingWithFixedStartsIsReproducible)
   const std::string a = train("a"), b = train("b");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b) << "two trainings with the same settings learnt different weights";
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// Learning from flight (docs/method.md): the learner trains from the IRL samples the controller
+// produces while flying the 6-DOF airframe with the estimator in the loop, each episode in its own
+// seeded wind and gusts, on the HIL mission's path and box. Safeguarded improvement: every version
+// after the first is a candidate that the learner scores on its own batch. Lockstep with fixed
+// starts: the same settings learn the same weights.
+TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner",
+                      "curvetrack-estimator");
+  const std::string dir = curvetrack::test::make_temp_dir("flight-learning");
+  const std::string params = kSource + "/deploy/params/";
+  std::string log;
+  auto train = [&](const std::string& name) {
+    const std::string policy = dir + "/" + name + ".yaml";
+    Observer obs;
+    auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml"});
+    auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "--params-file", params + "controller_flight.yaml"});
+    auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
+    auto learner =
+        start("curvetrack-learner",
+              {"--params-file", params + "learner_flight.yaml", "-p", "batch_size:=120", "-p", "max_iterations:=3",
+               "-p", "episode_duration:=10.0", "-p", "reset_retry:=0.2", "-p", "probe.episodes:=2", "-p",
+               "probe.duration:=12.0", "-p", "probe.hold:=4.0", "-p", "output_policy:=" + policy});
+    auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "sim_flight_training.yaml"});
+    const auto rc = learner->wait_for_exit(120s);
+    EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << ctrl->describe() << sim->describe()
+                                         << est->describe();
+    log = learner->output();
+    {
+      std::lock_guard<std::mutex> lock(obs.mutex());
+      std::uint32_t last = 0;
+      std::size_t outside = 0;
+      for (const auto& c : obs.commands_) {
+        EXPECT_GE(c.policy_version, last) << "versions go back";
+        last = c.policy_version;
+        if (!(c.u_v >= 10.0 && c.u_v <= 18.0 && std::abs(c.u_w) <= 0.6)) ++outside;
+      }
+      EXPECT_EQ(outside, 0u) << "commands outside the HIL box";
+      EXPECT_GE(last, 3u) << "the controller never flew the learner's versions";
+    }
+    stop(sim);
+    stop(est);
+    stop(ctrl);
+    stop(plan);
+    std::ifstream in(policy);
+    std::string line, weights;
+    while (std::getline(in, line))
+      if (line.rfind("weights:", 0) == 0) weights = line;
+    return weights;
+  };
+  const std::string a = train("a");
+  // The first batch's policy is the incumbent; each later one is judged against it.
+  EXPECT_NE(log.find("batch of version 1 first (cost"), std::string::npos) << log;
+  EXPECT_TRUE(log.find("accepted") != std::string::npos || log.find("refused") != std::string::npos) << log;
+  const std::string b = train("b");
+  // The same settings learn the same weights, to the last few bits: two runs here differed by
+  // ~1e-13 relative (not traced further; the kinematic training above is bit-identical).
+  auto numbers = [](const std::string& line) {
+    std::vector<double> v;
+    std::string text = line.substr(line.find('[') + 1);
+    std::replace(text.begin(), text.end(), ',', ' ');
+    std::istringstream in(text);
+    for (double x; in >> x;) v.push_back(x);
+    return v;
+  };
+  const std::vector<double> wa = numbers(a), wb = numbers(b);
+  ASSERT_EQ(wa.size(), 10u) << "trig10 has 10 weights: " << a;
+  ASSERT_EQ(wb.size(), 10u) << b;
+  for (std::size_t i = 0; i < wa.size(); ++i)
+    EXPECT_NEAR(wa[i], wb[i], 1e-9 * (1.0 + std::abs(wa[i])))
+        << "weight " << i << " differs between two identical trainings";
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,27 @@
+# Learning from flight in lockstep: planner (HIL mission), the 6-DOF sim, estimator, controller and
+# learner. Ends when the learner is done (exit_with) and writes flight_policy.yaml (and a checkpoint)
+# in the working directory.
+#   deploy/curvetrack-launch deploy/launch/learn_flight.yaml
+grace_period: 5.0
+services:
+  - name: planner
+    executable: curvetrack-planner
+    namespace: /uav1
+    params_files: [../params/planner_hil.yaml]
+  - name: estimator
+    executable: curvetrack-estimator
+    namespace: /uav1
+    params_files: [../params/estimator.yaml]
+  - name: controller
+    executable: curvetrack-controller
+    namespace: /uav1
+    params_files: [../params/controller_flight.yaml]
+  - name: learner
+    executable: curvetrack-learner
+    params_files: [../params/learner_flight.yaml]
+    parameters: {output_policy: flight_policy.yaml, checkpoint_file: flight_checkpoint.yaml}
+    exit_with: true
+  - name: sim
+    executable: curvetrack-sim
+    namespace: /uav1
+    params_files: [../params/sim_flight_training.yaml]

@@ -1,0 +1,8 @@
+# curvetrack-sim for learning from flight: the 6-DOF fixed wing (flyable HIL airframe) in lockstep,
+# sensors for the estimator; the learner sets each episode's wind and gusts.
+sim:
+  ros__parameters:
+    mode: lockstep
+    model: fixed_wing
+    publish_state: false
+    fixed_wing: {mass: 7.0, airspeed_min: 11.0, design_airspeed: 15.0}
