@@ -7,7 +7,7 @@ services:
   - name: planner
     executable: curvetrack-planner
     namespace: /uav1
-    params_files: [../params/planner_hil.yaml]
+    params_files: [../params/planner_hil.yaml, ../params/airframe_hil.yaml]
   - name: estimator
     executable: curvetrack-estimator
     namespace: /uav1
@@ -24,4 +24,4 @@ services:
   - name: sim
     executable: curvetrack-sim
     namespace: /uav1
-    params_files: [../params/sim_flight_training.yaml]
+    params_files: [../params/airframe_hil.yaml, ../params/sim_flight_training.yaml]

@@ -1,5 +1,6 @@
 # curvetrack-sim for learning from flight: the 6-DOF fixed wing (flyable HIL airframe) in lockstep,
-# sensors for the estimator; the learner sets each episode's wind and gusts.
+# sensors for the estimator; the learner sets each episode's wind and gusts. Given after
+# airframe_hil.yaml (the HIL box): the 7 kg airframe that deploy/policies/flight.yaml was learnt on.
 sim:
   ros__parameters:
     mode: lockstep

@@ -208,7 +208,8 @@ TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
   auto train = [&](const std::string& name) {
     const std::string policy = dir + "/" + name + ".yaml";
     Observer obs;
-    auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml"});
+    auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml",
+                                             "--params-file", params + "airframe_hil.yaml"});
     auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "--params-file", params + "controller_flight.yaml"});
     auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
     auto learner =
@@ -216,7 +217,8 @@ TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
               {"--params-file", params + "learner_flight.yaml", "-p", "batch_size:=120", "-p", "max_iterations:=3",
                "-p", "episode_duration:=10.0", "-p", "reset_retry:=0.2", "-p", "probe.episodes:=2", "-p",
                "probe.duration:=12.0", "-p", "probe.hold:=4.0", "-p", "output_policy:=" + policy});
-    auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "sim_flight_training.yaml"});
+    auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "airframe_hil.yaml", "--params-file",
+                                        params + "sim_flight_training.yaml"});
     const auto rc = learner->wait_for_exit(120s);
     EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << ctrl->describe() << sim->describe()
                                          << est->describe();
