@@ -136,21 +136,12 @@ UpdateOutcome PolicyLearner::update()
     if (iteration_ + 1 >= params_.max_iterations) next = safeguard_->incumbent();
   }
   out.delta = (next - W_).norm();
-  if (safeguard_) {
-    // No verified improvement is left: the incumbent (the best policy flown) is final.
-    converged_ = out.verdict == learning::SafeguardVerdict::kFinished;
-    W_ = next;
-    ++iteration_;
-    ++version_;
-    last_delta_ = out.delta;
-    last_residual_ = r.relative_residual;
-    delta_history_.push_back(out.delta);
-    batch_.set_version(version_);
-    return out;
-  }
-  converged_ = params_.relative_tolerance ? out.delta < params_.tolerance * std::max(r.weights.norm(), 1e-300)
-                                          : learning::weights_converged(W_, r.weights, params_.tolerance);
-  W_ = r.weights;
+  // Safeguarded: converged once no verified improvement is left (the incumbent is final).
+  if (safeguard_) converged_ = out.verdict == learning::SafeguardVerdict::kFinished;
+  else
+    converged_ = params_.relative_tolerance ? out.delta < params_.tolerance * std::max(r.weights.norm(), 1e-300)
+                                            : learning::weights_converged(W_, r.weights, params_.tolerance);
+  W_ = next;
   ++iteration_;
   ++version_;
   last_delta_ = out.delta;
