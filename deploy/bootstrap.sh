@@ -37,13 +37,13 @@ done
 log() { [ "$quiet" = 1 ] || echo "[bootstrap] $*"; }
 
 # Debian 12 packages: build tools, Fast DDS 2.9.1 and its code generator, the libraries, the test
-# frameworks, and what the launcher, the report and the MCAP reader check use.
+# frameworks, and what the launcher, the report, the sweep's figures and the MCAP reader check use.
 packages=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-yaml
+  python3 python3-yaml python3-matplotlib
   iproute2 nftables procps
 )
 [ "$style_tools" = 1 ] && packages+=(clang-format clang-tidy git)

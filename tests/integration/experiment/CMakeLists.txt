@@ -13,3 +13,13 @@ foreach(dep curvetrack-planner curvetrack-sim curvetrack-estimator curvetrack-co
   endif()
 endforeach()
 curvetrack_uses_regex(test_experiment.cpp)
+
+# deploy/experiments/sweep/run.py over curvetrack-offline fly (no DDS): option errors, a two-condition sweep.
+curvetrack_add_gtest(test_integration_sweep
+  SOURCES test_sweep.cpp
+  DEPS curvetrack_test_process
+  LABELS integration
+  TIMEOUT 200)
+if(TARGET curvetrack-offline)
+  add_dependencies(test_integration_sweep curvetrack-offline)
+endif()

@@ -269,6 +269,72 @@ TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 
+// The ground-station case: the 6-DOF sim with the estimator in realtime (50 Hz wall), the learner at
+// its own pace (a batch takes seconds of flight; the loop's period is 20 ms). Each version the learner
+// publishes is applied in flight, between two commands of the running episode: the controller never
+// stops commanding while a version is learnt, checked, or switched to.
+TEST(Flight, RealtimeLearningFromFlightSwitchesVersionsWithoutAGapInCommands)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner",
+                      "curvetrack-estimator");
+  const std::string dir = curvetrack::test::make_temp_dir("flight-learning-realtime");
+  const std::string params = kSource + "/deploy/params/";
+  Observer obs;
+  auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml",
+                                           "--params-file", params + "airframe_hil.yaml"});
+  auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "--params-file", params + "controller_flight.yaml"});
+  auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
+  // Plain improvement: every batch gives a version (the safeguard's refusals would make the number of
+  // switches depend on the air). 24 samples of T = 0.5 s: a version every ~12 s of flight.
+  auto learner = start("curvetrack-learner",
+                       {"--params-file", params + "learner_flight.yaml", "-p", "improvement:=plain", "-p",
+                        "batch_size:=24", "-p", "max_iterations:=2", "-p", "tolerance:=1e-12", "-p",
+                        "episode_duration:=8.0", "-p", "probe.episodes:=0", "-p", "reset_retry:=0.5", "-p",
+                        "output_policy:=" + dir + "/policy.yaml"});
+  ASSERT_TRUE(obs.wait_for_command_writer(30s)) << ctrl->describe();
+  auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "airframe_hil.yaml", "--params-file",
+                                      params + "sim_flight_training.yaml", "-p", "mode:=realtime"});
+  const auto rc = learner->wait_for_exit(150s);
+  ASSERT_TRUE(rc.has_value()) << learner->describe() << ctrl->describe() << sim->describe() << est->describe();
+  EXPECT_EQ(*rc, 0) << learner->describe();
+  ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version >= 3; }, 10s))
+      << ctrl->describe();
+  // A little flight with the last version, then stop.
+  obs.wait([&] { return false; }, 1s);
+  stop(sim);
+  {
+    std::lock_guard<std::mutex> lock(obs.mutex());
+    std::size_t switches = 0, gaps = 0, outside = 0;
+    double worst_gap = 0.0;
+    for (std::size_t i = 1; i < obs.commands_.size(); ++i) {
+      const auto& a = obs.commands_[i - 1];
+      const auto& b = obs.commands_[i];
+      EXPECT_GE(b.policy_version, a.policy_version) << "versions go back";
+      if (!(b.u_v >= 10.0 && b.u_v <= 18.0 && std::abs(b.u_w) <= 0.6)) ++outside;
+      if (b.episode != a.episode) continue;  // a reset: the new episode starts from its own state
+      const double gap = b.state_stamp - a.state_stamp;
+      worst_gap = std::max(worst_gap, gap);
+      // One command per 20 ms state; a few states lost on a loaded machine are not a gap of the design.
+      if (gap > 0.1) ++gaps;
+      if (b.policy_version != a.policy_version) {
+        ++switches;
+        EXPECT_LE(gap, 0.1) << "switch to version " << b.policy_version << " at t = " << b.state_stamp
+                            << " s: no command for " << gap << " s";
+        EXPECT_FALSE(b.safe) << "the switch to version " << b.policy_version << " fell back to the safe command";
+      }
+    }
+    EXPECT_GE(switches, 2u) << "the controller applied fewer than two of the learner's versions mid-episode";
+    EXPECT_EQ(gaps, 0u) << "longest time between two commands of one episode: " << worst_gap << " s";
+    EXPECT_EQ(outside, 0u) << "commands outside the HIL box";
+    EXPECT_GT(obs.commands_.size(), 1000u) << "20 s of flight at 50 Hz at least";
+  }
+  stop(est);
+  stop(ctrl);
+  stop(plan);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/policy.yaml"));
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
 // 3. Bad policies (NaN weight, wrong size, older version) are rejected and counted; the
 // controller keeps flying.
 TEST(Flight, BadPoliciesAreRejectedAndCounted)
