@@ -1,0 +1,14 @@
+# Hosts in launch files (issue 12): bad host entries, dry runs, an ssh host through a stand-in for
+# ssh, and netns hosts in network namespaces the launcher makes (root only; skipped otherwise).
+curvetrack_add_gtest(test_integration_hosts
+  SOURCES test_launch_hosts.cpp
+  DEPS curvetrack_test_process
+  LABELS integration
+  TIMEOUT 300)
+foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim)
+  if(TARGET ${dep})
+    add_dependencies(test_integration_hosts ${dep})
+  endif()
+endforeach()
+curvetrack_uses_regex(test_launch_hosts.cpp)
+
