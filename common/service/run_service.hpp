@@ -7,7 +7,7 @@
 
 namespace curvetrack::service {
 
-// First names the logger after argv0 and reads its level (log::init). Returns the body's value;
+// First installs the crash report (service/crash_report.hpp), names the logger after argv0 and reads its level (log::init). Returns the body's value;
 // an InputError (bad input found once running, e.g. a mission file, or a bad
 // CURVETRACK_LOG_LEVEL): "<program>: error: ..." on stderr and exit code 2; any other exception
 // (Fast DDS refused an entity, a file could not be written): "<program>: error: ..." and exit

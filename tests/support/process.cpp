@@ -104,6 +104,26 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::map<std::string, 
   if (rc != 0) throw std::runtime_error("cannot start " + argv_[0] + ": " + std::strerror(rc));
 }
 
+void clean_stale_shared_memory()
+{
+  // Fast DDS 2.9.1 can crash a participant that opens a shared-memory port a SIGKILLed (or crashed)
+  // process left half-written (fixed upstream in 2.10/2.11, "Improve SHM resilience to crashing
+  // participants"), and the next test on that domain opens the same ports. `fastdds shm clean`
+  // removes only segments no live process holds, so the tests running alongside keep theirs.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  char* argv[] = {const_cast<char*>("fastdds"), const_cast<char*>("shm"), const_cast<char*>("clean"), nullptr};
+  pid_t pid = 0;
+  // No fastdds (fastdds-tools not installed): nothing to clean with.
+  if (posix_spawnp(&pid, "fastdds", &actions, nullptr, argv, environ) == 0) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+  posix_spawn_file_actions_destroy(&actions);
+}
+
 ChildProcess::~ChildProcess()
 {
   if (pid_ > 0 && running()) {
@@ -114,6 +134,7 @@ ChildProcess::~ChildProcess()
       ::kill(-pid_, SIGKILL);
       int status = 0;
       waitpid(pid_, &status, 0);
+      clean_stale_shared_memory();
     }
   }
   // The captured output lived only for this test's failure messages.
@@ -130,6 +151,9 @@ bool ChildProcess::running()
   if (r == 0) return true;
   if (r == pid_) exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   else exit_code_ = -1;
+  // A process that died without deleting its participant left its shared-memory ports behind.
+  if (r == pid_ && WIFSIGNALED(status) && WTERMSIG(status) != SIGTERM && WTERMSIG(status) != SIGINT)
+    clean_stale_shared_memory();
   return false;
 }
 

@@ -20,6 +20,10 @@ std::string bin(const std::string& name);
 // A fresh temporary directory for one test (removed by the caller if it wants).
 std::string make_temp_dir(const std::string& prefix);
 
+// Removes the Fast DDS shared-memory segments that no live process holds (`fastdds shm clean`):
+// ChildProcess calls it when a child died of a signal other than SIGTERM/SIGINT.
+void clean_stale_shared_memory();
+
 class ChildProcess {
  public:
   // Starts argv[0] (a path) with the current environment plus extra_env; ROS_DOMAIN_ID is set to

@@ -1,2 +1,2 @@
-curvetrack_add_gtest(test_service SOURCES test_run_service.cpp test_log.cpp DEPS curvetrack_service curvetrack_log)
+curvetrack_add_gtest(test_service SOURCES test_run_service.cpp test_log.cpp test_crash_report.cpp DEPS curvetrack_service curvetrack_log)
 curvetrack_add_gtest(test_service_diagnostics SOURCES test_diagnostics.cpp DEPS curvetrack_service curvetrack_test_process)

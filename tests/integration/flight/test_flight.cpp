@@ -316,7 +316,8 @@ TEST(Flight, RealtimeLearningFromFlightSwitchesVersionsWithoutAGapInCommands)
       worst_gap = std::max(worst_gap, gap);
       // One command per 20 ms state; a few states lost on a loaded machine are not a gap of the design.
       if (gap > 0.1) ++gaps;
-      if (b.policy_version != a.policy_version) {
+      // Version 0 is no policy yet (the safe command until the learner's first, latched, arrives).
+      if (a.policy_version >= 1 && b.policy_version != a.policy_version) {
         ++switches;
         EXPECT_LE(gap, 0.1) << "switch to version " << b.policy_version << " at t = " << b.state_stamp
                             << " s: no command for " << gap << " s";
