@@ -35,9 +35,9 @@ add_custom_command(
   DEPENDS ${CURVETRACK_IDL_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
   COMMENT "Embedding IDL text for MCAP schemas")
 
-add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp})
-# Generated code is not ours to fix: no warnings from it.
-target_compile_options(curvetrack_msgs PRIVATE -w)
+add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp} type_names.cpp)
+# Generated code is not ours to fix: no warnings from it (type_names.cpp is ours).
+set_source_files_properties(${gen_sources} ${idl_text_cpp} PROPERTIES COMPILE_OPTIONS -w)
 # SYSTEM: warnings in the generated headers do not fail -Werror in the code that includes them.
 target_include_directories(curvetrack_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(curvetrack_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -27,7 +27,7 @@ struct DiscoveredEndpoint {
   std::string node;         // the participant's name (for curvetrack nodes "/uav1/controller"); "" if unknown
   std::string dds_topic;    // "rt/uav1/state"
   std::string topic;        // "/uav1/state"; "" when the DDS topic is not a ROS 2 topic
-  std::string type_name;    // "curvetrack_msgs::msg::VehicleState"
+  std::string type_name;    // the DDS name, "curvetrack_msgs::msg::dds_::VehicleState_"
   QosPreset::Reliability reliability = QosPreset::Reliability::kReliable;
   QosPreset::Durability durability = QosPreset::Durability::kVolatile;  // transient/persistent count as transient_local
 };

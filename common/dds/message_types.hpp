@@ -22,15 +22,23 @@
 namespace curvetrack::dds {
 
 // Specialised below for each topic type; a type without one is not a topic of the contract.
+// The one place where the contract's type names are set (spellings: curvetrack_msgs/type_names.hpp):
+//   kTypeName  the DDS type name on the wire, rmw's convention: curvetrack_msgs::msg::dds_::Path_
+//   kIdlName   the struct in idl/ and the C++ type (the MCAP omgidl schema name): curvetrack_msgs::msg::Path
+//   kRosName   the ROS 2 interface (idl/ros2/curvetrack_msgs): curvetrack_msgs/msg/Path
+//   kName      the type alone: Path
 template <class Msg>
 struct MessageTraits;
 
-#define CURVETRACK_DDS_MESSAGE(Type)                                         \
-  template <>                                                                \
-  struct MessageTraits<curvetrack_msgs::msg::Type> {                         \
-    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;               \
-    static constexpr const char* kTypeName = "curvetrack_msgs::msg::" #Type; \
-    static constexpr const char* kIdlFile = #Type ".idl";                    \
+#define CURVETRACK_DDS_MESSAGE(Type)                                                  \
+  template <>                                                                         \
+  struct MessageTraits<curvetrack_msgs::msg::Type> {                                  \
+    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                        \
+    static constexpr const char* kTypeName = "curvetrack_msgs::msg::dds_::" #Type "_"; \
+    static constexpr const char* kIdlName = "curvetrack_msgs::msg::" #Type;           \
+    static constexpr const char* kRosName = "curvetrack_msgs/msg/" #Type;             \
+    static constexpr const char* kName = #Type;                                       \
+    static constexpr const char* kIdlFile = #Type ".idl";                             \
   };
 
 CURVETRACK_DDS_MESSAGE(Airspeed)

@@ -19,6 +19,8 @@ template <class Msg>
 eprosima::fastdds::dds::TypeSupport make_type_support()
 {
   auto* type = new typename MessageTraits<Msg>::PubSubType();
+  // fastddsgen names the type after the IDL struct; on the wire it has rmw's name.
+  type->setName(MessageTraits<Msg>::kTypeName);
   announce_no_type_information(*type);
   return eprosima::fastdds::dds::TypeSupport(type);
 }

@@ -5,7 +5,7 @@
 namespace curvetrack::mcap::channel_metadata {
 
 constexpr const char* kDdsTopic = "dds_topic";        // the DDS topic name, e.g. "rt/uav1/mission/path"
-constexpr const char* kDdsType = "dds_type";          // the DDS type name, e.g. "curvetrack_msgs::msg::Path"
+constexpr const char* kDdsType = "dds_type";          // the DDS type name, e.g. "curvetrack_msgs::msg::dds_::Path_"
 constexpr const char* kReliability = "reliability";   // "reliable" | "best_effort"
 constexpr const char* kDurability = "durability";     // "volatile" | "transient_local" | "transient" | "persistent"
 constexpr const char* kHistory = "history";           // "keep_last" | "keep_all"

@@ -48,7 +48,7 @@ struct Header {
 
 struct Schema {
   std::uint16_t id = 0;  // never 0 in a file
-  std::string name;      // e.g. "curvetrack_msgs::msg::Path"
+  std::string name;      // e.g. "curvetrack_msgs::msg::Path" (omgidl: the IDL struct)
   std::string encoding;  // e.g. "omgidl"
   std::string data;      // bytes (for omgidl: the self-contained IDL text)
 

@@ -65,8 +65,8 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   // Registers a schema and returns its id (1, 2, ...); an identical schema returns the existing id.
-  // For curvetrack types: name "curvetrack_msgs::msg::Path", encoding "omgidl", data the
-  // self-contained IDL text.
+  // For curvetrack types: name "curvetrack_msgs::msg::Path" (the IDL struct; the DDS type name
+  // is in the channel metadata), encoding "omgidl", data the self-contained IDL text.
   std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
 
   // Registers a channel (a topic with one type and QoS) and returns its id (1, 2, ...); an identical

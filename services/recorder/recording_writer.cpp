@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "curvetrack_msgs/idl_text.hpp"
+#include "curvetrack_msgs/type_names.hpp"
 #include "mcap/channel_metadata.hpp"
 
 namespace curvetrack::recorder {
@@ -84,7 +85,7 @@ std::uint16_t RecordingWriter::add_topic(const std::string& topic, const std::st
   if (const auto it = channels_.find(key); it != channels_.end()) return it->second;
   const std::string idl = curvetrack_msgs::self_contained_idl(type_name);
   if (idl.empty()) throw std::invalid_argument("no IDL is known for type '" + type_name + "'");
-  const std::uint16_t schema = writer_.add_schema(type_name, "omgidl", idl);
+  const std::uint16_t schema = writer_.add_schema(curvetrack_msgs::idl_type_name(type_name), "omgidl", idl);
   const std::uint16_t channel = writer_.add_channel(schema, topic, "cdr", channel_metadata(dds_topic, type_name, qos));
   channels_[key] = channel;
   counts_[channel] = TopicCounts{topic, type_name, 0, 0};

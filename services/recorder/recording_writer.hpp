@@ -37,8 +37,11 @@ class RecordingWriter {
   // std::system_error / std::invalid_argument.
   RecordingWriter(const std::string& path, const mcap::WriterOptions& options);
 
-  // The channel for (topic, type), added on first use. Throws std::invalid_argument if the
-  // type's IDL is not known (curvetrack_msgs::self_contained_idl).
+  // The channel for (topic, type), added on first use; type_name is the DDS type name as
+  // discovered (curvetrack_msgs::msg::dds_::Path_). The schema is named after the IDL struct
+  // (curvetrack_msgs::msg::Path: omgidl names a type the schema text defines), the DDS name goes
+  // into the dds_type metadata. Throws std::invalid_argument if the type's IDL is not known
+  // (curvetrack_msgs::self_contained_idl).
   std::uint16_t add_topic(const std::string& topic, const std::string& dds_topic, const std::string& type_name,
                           const dds::QosPreset& qos);
 

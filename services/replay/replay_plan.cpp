@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "curvetrack_msgs/type_names.hpp"
 #include "mcap/channel_metadata.hpp"
 #include "names/names.hpp"
 #include "recorder/recording_writer.hpp"
@@ -28,6 +29,7 @@ std::vector<ReplayChannel> plan_channels(const mcap::Summary& summary, const rec
       if (m != channel.metadata.end()) r.type_name = m->second;
     }
     if (r.type_name.empty()) throw std::invalid_argument(where + ": no schema name or dds_type metadata gives its DDS type");
+    r.type_name = curvetrack_msgs::dds_type_name(r.type_name);
     try {
       r.qos = recorder::qos_from_metadata(channel.metadata);
     } catch (const std::invalid_argument& e) {

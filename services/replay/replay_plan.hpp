@@ -17,7 +17,11 @@ namespace curvetrack::replay {
 struct ReplayChannel {
   std::uint16_t id = 0;
   std::string topic;      // ROS 2 name, e.g. "/uav1/state"
-  std::string type_name;  // DDS type: the schema name, else the dds_type metadata
+  // The DDS type name to publish under: from the schema name (the IDL struct), else the dds_type
+  // metadata, in rmw's spelling (curvetrack_msgs::msg::dds_::Path_). So a recording made before the
+  // contract took rmw's names (schema and dds_type both curvetrack_msgs::msg::Path) replays to
+  // today's services; a name outside rmw's convention is kept as recorded.
+  std::string type_name;
   dds::QosPreset qos;     // as recorded in the channel metadata
   std::uint64_t message_count = 0;  // from the statistics (0 if the file has none)
 };

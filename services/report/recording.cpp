@@ -17,6 +17,7 @@
 #include "curvetrack_msgs/PolicyPubSubTypes.h"
 #include "curvetrack_msgs/SimTruthPubSubTypes.h"
 #include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
+#include "curvetrack_msgs/type_names.hpp"
 #include "mcap/channel_metadata.hpp"
 #include "mcap/stream_reader.hpp"
 #include "report/cdr_codec.hpp"
@@ -70,13 +71,15 @@ void sort_unique_by_time(std::vector<T>& v, Time time)
 }
 
 // The type a channel carries: its schema name, else its dds_type metadata.
+// The channel's type as an IDL name: the schema name (our recordings: the IDL struct), else the
+// dds_type metadata (rmw's curvetrack_msgs::msg::dds_::Path_ since the contract took its names).
 std::string channel_type(const mcap::StreamReader& reader, const mcap::Channel& channel)
 {
   const auto& schemas = reader.schemas();
   const auto schema = schemas.find(channel.schema_id);
-  if (schema != schemas.end() && !schema->second.name.empty()) return schema->second.name;
+  if (schema != schemas.end() && !schema->second.name.empty()) return curvetrack_msgs::idl_type_name(schema->second.name);
   const auto meta = channel.metadata.find(mcap::channel_metadata::kDdsType);
-  return meta == channel.metadata.end() ? std::string() : meta->second;
+  return meta == channel.metadata.end() ? std::string() : curvetrack_msgs::idl_type_name(meta->second);
 }
 
 bool ends_with(const std::string& text, const std::string& tail)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/input_error.hpp"
+#include "curvetrack_msgs/type_names.hpp"
 #include "names/names.hpp"
 
 namespace curvetrack::topic {
@@ -24,7 +25,7 @@ config::CommandLine TopicFlags::command_line()
   cl.add_switch("--once", "echo: print one message, then exit", &once);
   cl.add_switch("--csv", "echo: one CSV line per message (a header line first)", &csv);
   cl.add_option("--count", "N", "echo: exit after N messages", &count);
-  cl.add_option("--type", "TYPE", "echo/hz: the topic's type (else learnt from its publishers)", &type);
+  cl.add_option("--type", "TYPE", "echo/hz: the topic's type, e.g. curvetrack_msgs/msg/Path (else learnt from its publishers)", &type);
   cl.add_option("--timeout", "S", "echo/hz: exit 1 if no message arrives within S seconds (default: wait)", &timeout);
   cl.add_option("--spin-time", "S", "list: how long to listen to discovery; info: at most (default 3)", &spin_time);
   cl.add_option("--window", "N", "hz: periods in the sliding window (default 10000)", &window);
@@ -81,7 +82,8 @@ TopicCommand TopicFlags::command(const std::string& ns) const
       throw InputError(kWhere, "TOPIC", 0, "'" + positional[1] + "': " + e.what());
     }
   }
-  c.type_name = type;
+  // Any spelling (curvetrack_msgs/msg/Path, curvetrack_msgs::msg::Path): endpoints match by the DDS name.
+  c.type_name = curvetrack_msgs::dds_type_name(type);
   c.csv = csv;
   if (!count.empty()) c.count = integer("--count", count, 1);
   if (once) {

@@ -14,7 +14,7 @@ struct TopicCommand {
   enum class Verb { kList, kEcho, kHz, kInfo };
   Verb verb = Verb::kList;
   std::string topic;        // resolved ROS 2 name (echo, hz, info)
-  std::string type_name;    // --type: skip discovery of the type
+  std::string type_name;    // --type as a DDS type name: skip discovery of the type
   bool csv = false;
   std::uint64_t count = 0;  // echo: stop after this many messages (0: never); --once = 1
   double timeout = 0.0;     // [s] echo/hz: give up without a message (0: wait forever)

@@ -9,6 +9,7 @@
 #include "cdr/cdr_decoder.hpp"
 #include "cdr/value_format.hpp"
 #include "curvetrack_msgs/idl_text.hpp"
+#include "curvetrack_msgs/type_names.hpp"
 
 namespace curvetrack::topic {
 
@@ -21,7 +22,7 @@ std::vector<TopicSummary> summarize(const std::vector<DiscoveredEndpoint>& endpo
     if (e.topic.empty() || (!exclude.empty() && e.participant == exclude)) continue;
     TopicSummary& s = by_topic[e.topic];
     s.topic = e.topic;
-    s.types.insert(e.type_name);
+    s.types.insert(curvetrack_msgs::ros_type_name(e.type_name));
     if (e.kind == DiscoveredEndpoint::Kind::kWriter) ++s.publishers;
     else ++s.subscribers;
   }
@@ -67,7 +68,7 @@ std::string format_info(const std::string& topic, const std::vector<DiscoveredEn
   std::set<std::string> types;
   std::size_t pubs = 0, subs = 0;
   for (const auto* e : mine) {
-    types.insert(e->type_name);
+    types.insert(curvetrack_msgs::ros_type_name(e->type_name));
     (e->kind == DiscoveredEndpoint::Kind::kWriter ? pubs : subs)++;
   }
   std::string type_text;
@@ -132,12 +133,13 @@ std::string format_rate(const RateMeter::Stats& s)
   return buf;
 }
 
-EchoPrinter::EchoPrinter(const std::string& type_name, Format format) : type_name_(type_name), format_(format)
+EchoPrinter::EchoPrinter(const std::string& type_name, Format format)
+    : type_name_(curvetrack_msgs::idl_type_name(type_name)), format_(format)
 {
   const std::string idl = curvetrack_msgs::self_contained_idl(type_name);
   if (idl.empty()) throw std::invalid_argument("type '" + type_name + "' is not a type of the topic contract (no IDL)");
-  schema_ = cdr::IdlSchema::parse(idl, type_name);
-  if (!schema_.find(type_name)) throw std::invalid_argument("the IDL of '" + type_name + "' does not define it");
+  schema_ = cdr::IdlSchema::parse(idl, type_name_);
+  if (!schema_.find(type_name_)) throw std::invalid_argument("the IDL of '" + type_name + "' does not define it");
 }
 
 std::string EchoPrinter::print(const std::uint8_t* payload, std::size_t size)

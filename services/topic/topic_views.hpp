@@ -23,10 +23,12 @@ struct TopicSummary {
 };
 
 // One entry per ROS 2 topic (DDS topics without the rt/ prefix are left out), by name; endpoints
-// of the participant `exclude` (the tool's own) are not counted.
+// of the participant `exclude` (the tool's own) are not counted. Types by their ROS 2 name
+// (curvetrack_msgs/msg/VehicleState, as ros2 topic list -t shows them); a DDS type name outside
+// rmw's convention as it is.
 std::vector<TopicSummary> summarize(const std::vector<dds::DiscoveredEndpoint>& endpoints, const std::string& exclude = "");
 
-// `list`: "/uav1/state [curvetrack_msgs::msg::VehicleState] 1 publisher, 2 subscribers" per line.
+// `list`: "/uav1/state [curvetrack_msgs/msg/VehicleState] 1 publisher, 2 subscribers" per line.
 std::string format_list(const std::vector<TopicSummary>& topics);
 
 // `info TOPIC`: type, counts, then each endpoint with its node, GID and QoS. Empty if no
@@ -60,7 +62,8 @@ std::string format_rate(const RateMeter::Stats& s);
 class EchoPrinter {
  public:
   enum class Format { kYaml, kCsv };
-  // Throws std::invalid_argument if the type has no IDL in the contract, or its IDL fails to parse.
+  // type_name in any spelling (curvetrack_msgs/type_names.hpp). Throws std::invalid_argument if
+  // the type has no IDL in the contract, or its IDL fails to parse.
   EchoPrinter(const std::string& type_name, Format format);
   // The text for one payload (CDR with its encapsulation header); throws cdr::DecodeError.
   std::string print(const std::uint8_t* payload, std::size_t size);

@@ -130,12 +130,6 @@ dds::QosPreset preset(const std::string& name)
   return dds::QosPreset::reliable(10);
 }
 
-std::string short_name(const char* type_name)
-{
-  const std::string t = type_name;
-  return t.substr(t.rfind("::") + 2);
-}
-
 std::mutex out_mutex;
 void say(const std::string& line)
 {
@@ -161,7 +155,7 @@ int talk(const Options& o, dds::Node& node)
   std::vector<std::function<void(int)>> publish;
   dds::for_each_message_type([&](auto tag) {
     using Msg = typename decltype(tag)::type;
-    const std::string type = short_name(dds::MessageTraits<Msg>::kTypeName);
+    const std::string type = std::string(dds::MessageTraits<Msg>::kName);
     if (!wanted(o, type)) return;
     std::shared_ptr<dds::Publisher<Msg>> pub =
         node.create_publisher<Msg>(o.topic.empty() ? type : o.topic, preset(o.qos));
@@ -214,7 +208,7 @@ int listen(const Options& o, dds::Node& node)
   std::vector<std::shared_ptr<dds::ReaderEndpoint>> readers;
   dds::for_each_message_type([&](auto tag) {
     using Msg = typename decltype(tag)::type;
-    const std::string type = short_name(dds::MessageTraits<Msg>::kTypeName);
+    const std::string type = std::string(dds::MessageTraits<Msg>::kName);
     if (!wanted(o, type)) return;
     equal[type] = 0;
     readers.push_back(node.create_subscription<Msg>(type, preset(o.qos), [&, type](const Msg& msg, const dds::MessageInfo&) {

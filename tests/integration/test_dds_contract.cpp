@@ -56,8 +56,7 @@ TEST(DdsContract, EveryTypeCrossesProcessesFieldForField)
   const std::string out = listener.output();
   std::vector<std::string> types;  // every topic type of idl/, from the DDS layer's own list
   curvetrack::dds::for_each_message_type([&](auto tag) {
-    const std::string name = curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kTypeName;
-    types.push_back(name.substr(name.rfind("::") + 2));
+    types.push_back(curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kName);
   });
   ASSERT_EQ(types.size(), 16u);
   for (const std::string& type : types) {

@@ -18,6 +18,7 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "dds/message_types.hpp"
 #include "dds/node.hpp"
 #include "dds/raw_endpoint.hpp"
 #include "recorder/recording_writer.hpp"
@@ -45,7 +46,7 @@ void BM_RecordingWriter(benchmark::State& state)
   std::uint64_t n = 0;
   {
     recorder::RecordingWriter w(dir + "/w.mcap", mcap::WriterOptions{});
-    const auto ch = w.add_topic("/uav1/state", "rt/uav1/state", "curvetrack_msgs::msg::VehicleState",
+    const auto ch = w.add_topic("/uav1/state", "rt/uav1/state", dds::MessageTraits<VehicleState>::kTypeName,
                                 dds::QosPreset::reliable(10));
     for (auto _ : state) {
       w.write(ch, bytes.data(), bytes.size(), 1000 + n, 1000 + n);
@@ -66,11 +67,12 @@ void BM_RecorderPipeline(benchmark::State& state)
   dds::Node pub_node(dds::NodeOptions{"bench_pub", "/bench", test::test_domain_id(), ""});
   dds::Node rec_node(dds::NodeOptions{"bench_rec", "/", test::test_domain_id(), ""});
   recorder::RecordingWriter file(dir + "/p.mcap", mcap::WriterOptions{});
-  const auto ch = file.add_topic("/bench/state", "rt/bench/state", "curvetrack_msgs::msg::VehicleState",
+  const auto ch = file.add_topic("/bench/state", "rt/bench/state", dds::MessageTraits<VehicleState>::kTypeName,
                                  dds::QosPreset::reliable(10));
   std::mutex mutex;
   std::condition_variable cv;
-  dds::RawSubscription sub(rec_node, "/bench/state", "curvetrack_msgs::msg::VehicleState", dds::QosPreset::reliable(1000),
+  dds::RawSubscription sub(rec_node, "/bench/state", dds::MessageTraits<VehicleState>::kTypeName,
+                           dds::QosPreset::reliable(1000),
                            [&](const dds::RawMessage& m, const dds::MessageInfo& info) {
                              file.write(ch, m.bytes.data(), m.bytes.size(), info.reception_timestamp_ns,
                                         info.source_timestamp_ns);

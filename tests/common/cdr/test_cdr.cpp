@@ -27,8 +27,11 @@ std::vector<std::uint8_t> serialize(const Msg& msg)
 template <class Msg>
 Value decode_sample(const Msg& msg)
 {
-  const std::string type = dds::MessageTraits<Msg>::kTypeName;
-  const IdlSchema schema = IdlSchema::parse(curvetrack_msgs::self_contained_idl(type), type);
+  // The IDL is found from the DDS name (as a recorder or curvetrack-topic has it); the decoder
+  // works with the IDL struct's name.
+  const std::string type = dds::MessageTraits<Msg>::kIdlName;
+  const IdlSchema schema =
+      IdlSchema::parse(curvetrack_msgs::self_contained_idl(dds::MessageTraits<Msg>::kTypeName), type);
   const auto bytes = serialize(msg);
   return decode(schema, type, bytes.data(), bytes.size());
 }

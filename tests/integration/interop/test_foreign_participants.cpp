@@ -65,7 +65,7 @@ TEST(ForeignParticipants, AForeignFastDdsApplicationSurvivesOurServicesAndTheyKe
   EXPECT_EQ(*rc, 0) << "the foreign participant did not survive (139 is SIGSEGV)\n" << stranger->describe();
   const std::string seen = stranger->output();
   EXPECT_NE(seen.find("discovered participant /uav1/planner"), std::string::npos) << seen;
-  EXPECT_NE(seen.find("discovered writer rt/uav1/mission/path [curvetrack_msgs::msg::Path]"), std::string::npos)
+  EXPECT_NE(seen.find("discovered writer rt/uav1/mission/path [curvetrack_msgs::msg::dds_::Path_]"), std::string::npos)
       << seen;
   EXPECT_NE(seen.find("discovered reader rt/uav1/state"), std::string::npos) << seen;
   EXPECT_NE(seen.find("survived"), std::string::npos) << seen;

@@ -47,8 +47,7 @@ std::vector<std::string> all_type_names()
 {
   std::vector<std::string> out;
   dds::for_each_message_type([&](auto tag) {
-    const std::string name = dds::MessageTraits<typename decltype(tag)::type>::kTypeName;
-    out.push_back(name.substr(name.rfind("::") + 2));
+    out.push_back(dds::MessageTraits<typename decltype(tag)::type>::kName);
   });
   return out;
 }
@@ -62,8 +61,7 @@ std::map<std::string, std::function<bool(const std::vector<std::uint8_t>&, std::
   std::map<std::string, std::function<bool(const std::vector<std::uint8_t>&, std::uint32_t)>> out;
   dds::for_each_message_type([&](auto tag) {
     using Msg = typename decltype(tag)::type;
-    const std::string name = dds::MessageTraits<Msg>::kTypeName;
-    out[ns + "/" + name.substr(name.rfind("::") + 2)] = [seed](const std::vector<std::uint8_t>& bytes, std::uint32_t k) {
+    out[ns + "/" + dds::MessageTraits<Msg>::kName] = [seed](const std::vector<std::uint8_t>& bytes, std::uint32_t k) {
       eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
       std::copy(bytes.begin(), bytes.end(), payload.data);
       payload.length = static_cast<std::uint32_t>(bytes.size());
@@ -113,8 +111,7 @@ class Tools : public ::testing::Test {
                                                 "--wait-subscribers", "1", "--go-file", go, "--timeout-ms", "30000",
                                                 "--stay"});
     curvetrack::dds::for_each_message_type([&](auto tag) {
-      const std::string type = curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kTypeName;
-      const std::string topic = ns + "/" + type.substr(type.rfind("::") + 2);
+      const std::string topic = ns + "/" + curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kName;
       EXPECT_TRUE(recorder->wait_for_output("matched " + topic + " publishers 1", 40s)) << recorder->describe();
     });
     std::ofstream(go) << "go\n";
@@ -150,7 +147,7 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
   for (const auto& [id, channel] : s.channels) {
     const auto& schema = s.schemas.at(channel.schema_id);
     const std::string type = channel.topic.substr(5);
-    EXPECT_EQ(schema.name, "curvetrack_msgs::msg::" + type);
+    EXPECT_EQ(schema.name, "curvetrack_msgs::msg::" + type) << "omgidl: the schema names the IDL struct";
     EXPECT_EQ(schema.encoding, "omgidl");
     EXPECT_NE(schema.data.find("struct " + type), std::string::npos) << schema.data;
     EXPECT_EQ(schema.data.find("#include"), std::string::npos) << "the IDL must be self-contained";
@@ -158,6 +155,7 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
     EXPECT_EQ(channel.metadata.at("reliability"), "reliable");
     EXPECT_EQ(channel.metadata.at("durability"), "volatile");
     EXPECT_EQ(channel.metadata.at("dds_topic"), "rt" + channel.topic);
+    EXPECT_EQ(channel.metadata.at("dds_type"), "curvetrack_msgs::msg::dds_::" + type + "_") << "rmw's DDS type name";
     EXPECT_EQ(s.statistics->channel_message_counts.at(id), static_cast<std::uint64_t>(count)) << channel.topic;
   }
   std::map<std::string, mcap::Crc32> got;  // of the bytes on file: the independent reader must agree
@@ -371,15 +369,16 @@ TEST_F(Tools, ListAndInfoShowDiscoveredEndpoints)
   ASSERT_TRUE(probe->wait_for_output("done", 20s)) << probe->describe();
   auto list = start("curvetrack-topic", {"list", "--spin-time", "6"});
   ASSERT_EQ(list->wait_for_exit(20s), std::optional<int>(0)) << list->describe();
-  EXPECT_NE(list->output().find("/lst/Path [curvetrack_msgs::msg::Path] 1 publisher, 0 subscribers\n"),
+  EXPECT_NE(list->output().find("/lst/Path [curvetrack_msgs/msg/Path] 1 publisher, 0 subscribers\n"),
             std::string::npos)
       << list->describe();
   auto info = start("curvetrack-topic", {"info", "/lst/Path"});
   ASSERT_EQ(info->wait_for_exit(20s), std::optional<int>(0)) << info->describe();
   const std::string out = info->output();
-  EXPECT_NE(out.find("Type: curvetrack_msgs::msg::Path\nPublisher count: 1\nSubscription count: 0\n"), std::string::npos)
+  EXPECT_NE(out.find("Type: curvetrack_msgs/msg/Path\nPublisher count: 1\nSubscription count: 0\n"), std::string::npos)
       << out;
   EXPECT_NE(out.find("Node name: /lst/talker\nEndpoint type: PUBLISHER\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("Topic type: curvetrack_msgs::msg::dds_::Path_\n"), std::string::npos) << "the DDS name\n" << out;
   EXPECT_NE(out.find("  Reliability: RELIABLE\n  Durability: TRANSIENT_LOCAL\n"), std::string::npos) << out;
   auto missing = start("curvetrack-topic", {"info", "/lst/Nothing", "--spin-time", "0.5"});
   EXPECT_EQ(missing->wait_for_exit(20s), std::optional<int>(1)) << missing->describe();

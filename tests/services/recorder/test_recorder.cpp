@@ -75,15 +75,19 @@ TEST(RecordingWriter, WritesSchemasChannelsAndCountsAndFlushesByAge)
   const std::string file = dir + "/r.mcap";
   {
     RecordingWriter w(file, mcap::WriterOptions{});
-    const auto path = w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::Path",
+    // Types as discovery reports them: rmw's DDS names.
+    const auto path = w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::dds_::Path_",
                                   dds::QosPreset::latched());
-    const auto imu =
-        w.add_topic("/uav1/sensors/imu", "rt/uav1/sensors/imu", "curvetrack_msgs::msg::Imu", dds::QosPreset::sensor());
-    EXPECT_EQ(w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::Path",
+    const auto imu = w.add_topic("/uav1/sensors/imu", "rt/uav1/sensors/imu", "curvetrack_msgs::msg::dds_::Imu_",
+                                 dds::QosPreset::sensor());
+    EXPECT_EQ(w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::dds_::Path_",
                           dds::QosPreset::latched()),
               path);
-    EXPECT_THROW(w.add_topic("/x", "rt/x", "curvetrack_msgs::msg::NoSuchType", dds::QosPreset::sensor()),
+    EXPECT_THROW(w.add_topic("/x", "rt/x", "curvetrack_msgs::msg::dds_::NoSuchType_", dds::QosPreset::sensor()),
                  std::invalid_argument);
+    EXPECT_THROW(w.add_topic("/x", "rt/x", "other_msgs::msg::dds_::Path_", dds::QosPreset::sensor()),
+                 std::invalid_argument)
+        << "a Path of another package is not ours";
     const std::uint8_t payload[8] = {0, 1, 0, 0, 1, 2, 3, 4};
     for (int k = 0; k < 5; ++k) EXPECT_TRUE(w.write(imu, payload, sizeof payload, 1000 + k, 900 + k));
     EXPECT_TRUE(w.write(path, payload, sizeof payload, 2000, 1500));
@@ -116,7 +120,8 @@ TEST(RecordingWriter, WritesSchemasChannelsAndCountsAndFlushesByAge)
   EXPECT_EQ(path_channel.message_encoding, "cdr");
   EXPECT_EQ(path_channel.metadata.at("durability"), "transient_local");
   EXPECT_EQ(path_channel.metadata.at("depth"), "1");
-  EXPECT_EQ(s.schemas.at(path_channel.schema_id).name, "curvetrack_msgs::msg::Path");
+  EXPECT_EQ(path_channel.metadata.at("dds_type"), "curvetrack_msgs::msg::dds_::Path_");
+  EXPECT_EQ(s.schemas.at(path_channel.schema_id).name, "curvetrack_msgs::msg::Path") << "omgidl: the IDL struct";
   EXPECT_EQ(s.schemas.at(path_channel.schema_id).encoding, "omgidl");
   EXPECT_NE(s.schemas.at(path_channel.schema_id).data.find("struct PathSample"), std::string::npos);
   EXPECT_EQ(s.statistics->message_count, 7u);

@@ -50,10 +50,11 @@ TEST(ReplayPlan, ChannelsCarryTypeAndRecordedQosAndPassTheFilter)
   });
   const auto all = plan_channels(s, recorder::TopicFilter({}, {}, {"/uav2/*"}));
   ASSERT_EQ(all.size(), 2u);
-  EXPECT_EQ(all[0].type_name, "curvetrack_msgs::msg::Imu") << "the schema name wins";
+  EXPECT_EQ(all[0].type_name, "curvetrack_msgs::msg::dds_::Imu_") << "the schema name wins, in rmw's DDS spelling";
   EXPECT_EQ(all[0].qos, dds::QosPreset::sensor());
   EXPECT_EQ(all[0].message_count, 7u);
-  EXPECT_EQ(all[1].type_name, "curvetrack_msgs::msg::Path") << "no schema: dds_type metadata";
+  EXPECT_EQ(all[1].type_name, "curvetrack_msgs::msg::dds_::Path_")
+      << "no schema: the dds_type metadata (here a recording's from before rmw's names)";
   EXPECT_EQ(all[1].qos, dds::QosPreset::latched());
   EXPECT_EQ(plan_channels(s, recorder::TopicFilter({"/uav2"}, {}, {})).size(), 1u);
 

@@ -26,7 +26,7 @@ dds::DiscoveredEndpoint endpoint(dds::DiscoveredEndpoint::Kind kind, const std::
   e.guid = guid;
   e.participant = participant;
   e.node = "/uav1/estimator";
-  e.type_name = "curvetrack_msgs::msg::VehicleState";
+  e.type_name = "curvetrack_msgs::msg::dds_::VehicleState_";
   return e;
 }
 
@@ -41,10 +41,11 @@ TEST(TopicViews, ListCountsPublishersAndSubscribersPerTopic)
   const auto topics = summarize(es, "me");
   ASSERT_EQ(topics.size(), 2u);
   EXPECT_EQ(format_list(topics),
-            "/clock [curvetrack_msgs::msg::VehicleState] 1 publisher, 0 subscribers\n"
-            "/uav1/state [curvetrack_msgs::msg::VehicleState] 1 publisher, 2 subscribers\n");
+            "/clock [curvetrack_msgs/msg/VehicleState] 1 publisher, 0 subscribers\n"
+            "/uav1/state [curvetrack_msgs/msg/VehicleState] 1 publisher, 2 subscribers\n")
+      << "DDS type names shown as ROS 2 names";
   const std::string info = format_info("/uav1/state", es, "me");
-  EXPECT_EQ(info.rfind("Type: curvetrack_msgs::msg::VehicleState\nPublisher count: 1\nSubscription count: 2\n", 0), 0u)
+  EXPECT_EQ(info.rfind("Type: curvetrack_msgs/msg/VehicleState\nPublisher count: 1\nSubscription count: 2\n", 0), 0u)
       << info;
   EXPECT_NE(info.find("Node name: /uav1/estimator\nEndpoint type: PUBLISHER\nGID: a\n"), std::string::npos) << info;
   EXPECT_EQ(info.find("GID: mine"), std::string::npos);
@@ -89,6 +90,11 @@ TEST(TopicViews, EchoPrinterYamlAndCsv)
   EXPECT_EQ(csv.print(payload.data, payload.length), "clock.sec,clock.nanosec\n" + row);
   EXPECT_EQ(csv.print(payload.data, payload.length), row) << "the header comes once";
   EXPECT_THROW(EchoPrinter("Nope", EchoPrinter::Format::kYaml), std::invalid_argument);
+  // The DDS name (as discovered) and the ROS 2 name (as typed) decode the same.
+  for (const char* name : {"curvetrack_msgs::msg::dds_::Clock_", "curvetrack_msgs/msg/Clock"})
+    EXPECT_EQ(EchoPrinter(name, EchoPrinter::Format::kCsv).print(payload.data, payload.length),
+              "clock.sec,clock.nanosec\n" + row)
+        << name;
 }
 
 TEST(TopicCommand, ParsesVerbsTopicsAndRefusesBadInput)
@@ -106,6 +112,10 @@ TEST(TopicCommand, ParsesVerbsTopicsAndRefusesBadInput)
   EXPECT_EQ(echo.count, 1u);
   EXPECT_EQ(command({"hz", "/clock", "--window", "50"}).window, 50u);
   EXPECT_EQ(command({"echo", "/a", "--timeout", "2.5"}).timeout, 2.5);
+  // --type in any spelling; endpoints match by rmw's DDS name.
+  for (const char* type : {"curvetrack_msgs/msg/Path", "curvetrack_msgs::msg::Path", "curvetrack_msgs::msg::dds_::Path_"})
+    EXPECT_EQ(command({"echo", "/a", "--type", type}).type_name, "curvetrack_msgs::msg::dds_::Path_") << type;
+  EXPECT_EQ(command({"echo", "/a", "--type", "Greeting"}).type_name, "Greeting") << "a foreign type as given";
   EXPECT_THROW(command({"frob"}), InputError);
   EXPECT_THROW(command({"echo"}), InputError);
   EXPECT_THROW(command({"list", "/a"}), InputError);
