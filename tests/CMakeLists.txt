@@ -1,4 +1,4 @@
-# Tests mirror the source tree: tests/common/<lib>/, tests/services/<service>/; integration/
+# Tests mirror the source tree: tests/idl/, tests/common/<lib>/, tests/services/<service>/; integration/
 # starts real executables over Fast DDS; bench/ holds the benchmarks (not run by ctest).
 add_library(curvetrack_test_support INTERFACE)
 target_include_directories(curvetrack_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,6 +10,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt)
   add_subdirectory(support)
 endif()
 
+add_subdirectory(idl)
 curvetrack_add_subdirectories(common)
 curvetrack_add_subdirectories(services)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
