@@ -84,6 +84,7 @@ std::string OnboardController::set_path(const msg::Path& m)
   v_d_ = m.v_d();
   box_ = box;
   vtp_.reset();
+  progress_.reset();
   close_interval(false);
   ++counters_.paths_applied;
   if (params_.kind == control::ControllerKind::kIrl && !policy_) {
@@ -177,6 +178,10 @@ void OnboardController::restart_vtp(double s0, std::int64_t t0_ns)
   // another start time gives the same doubles (reproducible lockstep episodes).
   vtp_.emplace(*path_, v_d_, s, 0.0);
   vtp_t0_ns_ = t0_ns;
+  if (params_.vtp == TargetMode::kProgress) {
+    progress_.emplace(*path_, params_.progress_target, s);
+    progress_stamp_ns_ = t0_ns;
+  }
   if (law_) law_->reset();
 }
 
@@ -307,17 +312,25 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   safe_mode_ = false;
   if (!vtp_) restart_vtp(path_->nearest(m.x(), m.y()), t_ns);
 
-  const path::VtpState ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
+  // The estimator's wind, ground velocity and airspeed (non-finite: unknown, as zeros).
+  auto known = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  const Eigen::Vector2d ground_velocity =
+      known(m.ground_speed()) * Eigen::Vector2d(std::cos(known(m.course())), std::sin(known(m.course())));
+  path::VtpState ref;
+  if (progress_) {
+    ref = progress_->advance(seconds(std::max<std::int64_t>(t_ns - progress_stamp_ns_, 0)), {m.x(), m.y()},
+                             ground_velocity);
+    progress_stamp_ns_ = std::max(progress_stamp_ns_, t_ns);
+  } else {
+    ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
+  }
   control::ControlContext ctx;
   ctx.vehicle = {m.x(), m.y(), heading};
   ctx.vtp = ref.point;
   ctx.v_d = v_d_;
   ctx.path = &*path_;
-  // The estimator's wind, ground velocity and airspeed (non-finite: unknown, as zeros).
-  auto known = [](double v) { return std::isfinite(v) ? v : 0.0; };
   ctx.wind = Eigen::Vector2d(known(m.wind_x()), known(m.wind_y()));
-  ctx.ground_velocity =
-      known(m.ground_speed()) * Eigen::Vector2d(std::cos(known(m.course())), std::sin(known(m.course())));
+  ctx.ground_velocity = ground_velocity;
   ctx.airspeed = known(m.v());
   ctx.u_bar = control::feedforward(params_.feedforward, *path_, ref.point, v_d_, ctx.wind, box_);
   control::ControlCommand cmd = law_->compute(ctx);

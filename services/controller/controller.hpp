@@ -141,6 +141,8 @@ class OnboardController {
   std::unique_ptr<control::Controller> law_;
   std::optional<path::VirtualTargetPoint> vtp_;
   std::int64_t vtp_t0_ns_ = 0;  // the VTP's start: it is evaluated at t - t0
+  std::optional<path::ProgressTarget> progress_;  // vtp: progress (then vtp_ is unused)
+  std::int64_t progress_stamp_ns_ = 0;            // the state the progress target last advanced to
 
   // Episode
   std::uint32_t episode_ = 0;

@@ -46,6 +46,11 @@ config::Schema ControllerParams::schema()
   s.add_double("state_timeout", 0.5, "s", "state older than this (on the service clock) -> safe command").range(0.001, 60.0);
   s.add_string("heading_source", "heading", "angle of the tracking error: heading (paper) or course (ground velocity)")
       .one_of({"heading", "course"});
+  s.add_string("vtp", "time",
+               "target point: time (the paper's VTP, s = s0 + v_d t) or progress (beyond the paper: keeps to the "
+               "vehicle's along-track progress, path/progress_target.hpp)")
+      .one_of({"time", "progress"});
+  s.add_double("vtp_progress_gain", 0.5, "1/s", "vtp progress: decay rate k of the along-track error").range(0.01, 10.0);
   s.add_double("max_step_gap", 0.2, "s", "a gap between states longer than this drops the open IRL interval").range(0.001, 60.0);
   return s;
 }
@@ -78,6 +83,8 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
   if (c.state_timeout <= c.control_period) throw p.error("state_timeout", "must be longer than control_period");
   c.heading_source = p.get_string("heading_source");
   c.max_step_gap = p.get_double("max_step_gap");
+  c.vtp = p.get_string("vtp") == "progress" ? TargetMode::kProgress : TargetMode::kTime;
+  c.progress_target.gain = p.get_double("vtp_progress_gain");
   if (!c.policy_file.empty() && c.kind != control::ControllerKind::kIrl)
     throw p.error("policy_file", "only the irl kind flies a policy file");
   return c;

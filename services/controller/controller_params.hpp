@@ -8,8 +8,12 @@
 #include "config/schema.hpp"
 #include "control/controller_factory.hpp"
 #include "control/feedforward.hpp"
+#include "path/progress_target.hpp"
 
 namespace curvetrack::controller {
+
+// Where the controller's target point is on the path (controller `vtp`).
+enum class TargetMode { kTime, kProgress };
 
 struct ControllerParams {
   control::ControllerKind kind = control::ControllerKind::kIrl;
@@ -30,6 +34,9 @@ struct ControllerParams {
   double state_timeout = 0.5;         // state older than this -> safe command [s]
   std::string heading_source = "heading";  // heading | course: the angle the error uses (docs/algorithm.md §10)
   double max_step_gap = 0.2;          // a state gap longer than this drops the open IRL interval [s]
+  // time: the paper's VTP s = s0 + v_d t; progress: beyond the paper, path/progress_target.hpp.
+  TargetMode vtp = TargetMode::kTime;
+  path::ProgressTargetParams progress_target;  // vtp progress: gain k [1/s], rate_max [m/s]
 
   static config::Schema schema();
   static ControllerParams from(const config::ParameterSet& p);

@@ -4,7 +4,8 @@
     deploy/experiments/sweep/run.py --out DIR [--controllers irl,plos,nlgl,bs,npfg] [--policy FILE]
         [--winds 'E,N;E,N;...' | --wind-speeds 0,3,6 --wind-directions 4] [--gusts none|light|moderate]
         [--seeds 1,2,...] [--starts 'OFFSET,HEADING;...'] [--paths FILE,...] [--duration S]
-        [--sim-params FILE] [--controller-params FILE] [--jobs N] [--bin-dir DIR]
+        [--sim-params FILE] [--controller-params FILE] [--controller-set 'KEY:=VALUE;...'] [--jobs N]
+        [--bin-dir DIR]
 
 Every row is one flight of `curvetrack-offline fly` (the services' own sim, estimator and controller
 logic in one process, in the lockstep order: docs/method.md section 4), so a row is reproducible
@@ -153,6 +154,8 @@ def parse_args(argv):
                         help="the sim's parameters (default: deploy/params/sim_flight_training.yaml, the 7 kg airframe)")
     parser.add_argument("--controller-params", default=os.path.join(DEPLOY, "params", "controller_flight.yaml"),
                         help="the controller's parameters, for every kind (default: deploy/params/controller_flight.yaml)")
+    parser.add_argument("--controller-set", default="",
+                        help="key:=value overrides of the controller parameters, ';'-separated (e.g. 'vtp:=progress')")
     parser.add_argument("--box", default="10,18,0.6", help="u_v_min,u_v_max,u_w_max (default 10,18,0.6: the HIL box)")
     parser.add_argument("--vd", type=float, default=15.0, help="VTP speed v_d [m/s] (default 15)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="flights in parallel (default: cores)")
@@ -210,6 +213,8 @@ def fly_command(args, row):
             "--controller", row["controller"], "--box", args.box, "--vd", repr(args.vd),
             "--wind", f"{row['wind_e']!r},{row['wind_n']!r}", "--gusts", row["gusts"], "--seed", str(row["seed"]),
             "--duration", repr(args.duration), "--start", f"{row['start_offset']!r},{row['start_heading']!r}"]
+    if args.controller_set:
+        argv += ["--controller-set", args.controller_set]
     if row["controller"] == "irl":
         argv += ["--policy", args.policy]
     return argv
@@ -462,7 +467,7 @@ on {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}
 {wall:.0f} s wall, {args.jobs} in parallel.
 
 * controllers: {', '.join(args.controller_list)}; irl flies `{rel(args.policy)}`
-* controller parameters (every kind): `{rel(args.controller_params)}`; sim: `{rel(args.sim_params)}`
+* controller parameters (every kind): `{rel(args.controller_params)}`{(' with `' + args.controller_set + '`') if args.controller_set else ''}; sim: `{rel(args.sim_params)}`
 * box u_v in [{args.box.split(',')[0]}, {args.box.split(',')[1]}] m/s, |u_w| <= {args.box.split(',')[2]} rad/s; v_d {args.vd} m/s
 * winds (east, north) [m/s]: {'; '.join(f'{fmt(w[0])},{fmt(w[1])}' for w in args.wind_list)}
 * gusts: {args.gusts}, seeds {', '.join(map(str, args.seed_list))}

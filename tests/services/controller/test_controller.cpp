@@ -500,3 +500,39 @@ TEST(OnboardController, PolicyFileIsFlownAsVersionZero)
   // A learner's first version replaces it.
   EXPECT_EQ(c.offer_policy(policy_message(1, pf.policy.weights * 0.5)), controller::PolicyDecision::kApplied);
 }
+
+// vtp: progress (beyond the paper): the target keeps to the vehicle. A vehicle that stands still on
+// the path keeps its target where it is (the paper's VTP runs away at v_d), and one that flies 12 m/s
+// along the path moves it at 12 m/s: the tracking error stays the cross-track and heading error.
+TEST(OnboardController, ProgressTargetKeepsToTheVehicleWhereThePapersVtpRunsAway)
+{
+  const path::Path p = training_path();
+  auto run = [&](controller::TargetMode mode, double ground_speed) {
+    controller::ControllerParams cp = params("plos");
+    cp.vtp = mode;
+    controller::OnboardController c(cp);
+    EXPECT_EQ(c.set_path(path_message()), "");
+    c.on_episode(episode(1, 0.0, 100.0));
+    double x_e = 0.0, s = 0.0;
+    for (int k = 0; k <= 100; ++k) {  // 2 s
+      const path::PathPoint at = p.at(100.0 + ground_speed * 0.02 * k);
+      msg::VehicleState m = state(0.02 * k, at.x, at.y, at.psi);
+      m.ground_speed(ground_speed);
+      auto out = c.on_state(m);
+      EXPECT_TRUE(out.has_value());
+      if (!out) break;
+      x_e = out->tracking.x_e();
+      s = out->tracking.s();
+    }
+    return std::make_pair(x_e, s);
+  };
+  const auto [still_x_e, still_s] = run(controller::TargetMode::kProgress, 0.0);
+  EXPECT_NEAR(still_s, 100.0, 1e-9);
+  EXPECT_NEAR(still_x_e, 0.0, 1e-9);
+  const auto [moving_x_e, moving_s] = run(controller::TargetMode::kProgress, 12.0);
+  EXPECT_NEAR(moving_s, 100.0 + 12.0 * 2.0, 0.05);
+  EXPECT_NEAR(moving_x_e, 0.0, 0.05);
+  const auto [time_x_e, time_s] = run(controller::TargetMode::kTime, 12.0);
+  EXPECT_NEAR(time_s, 100.0 + 19.0 * 2.0, 1e-6);  // v_d 19 m/s, whatever the vehicle does
+  EXPECT_LT(time_x_e, -13.0);                      // 14 m behind it
+}
