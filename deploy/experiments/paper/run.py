@@ -2,19 +2,24 @@
 """The paper experiment end to end (README: deploy/run-experiment.sh, which builds first).
 
     deploy/experiments/paper/run.py [--out DIR] [--quick] [--publish] [--bin-dir DIR] [--policy FILE]
+        [--wind E,N] [--seed N] [--no-flight-learning]
 
 Phase 1 (learning): IRL policy iteration on the kinematic sim in lockstep on deploy/paths/training.yaml
   with the Table 1 settings (v_d 19 m/s, 14 <= u_v <= 24, |u_w| <= 0.6, Q = I, R = I), learner in
   training mode with the method's default configuration (deploy/params/learner_training.yaml), the
   recorder on /learner/status, /uav1/learning/policy and /uav1/learning/samples -> OUT/training.mcap.
   Ends when the learner stops (converged, or max_iterations) -> OUT/trained_policy.yaml.
-Phase 2 (evaluation): per controller (irl with the phase-1 policy, plos, nlgl, bs) the 6-DOF fixed
+Phase 2 (evaluation): per controller (irl with the phase-1 policy, plos, nlgl, bs, npfg) the 6-DOF fixed
   wing in lockstep on deploy/paths/hil.yaml (closed, v_d 15) with the HIL box and the airframe that
   holds it (deploy/params/airframe_hil.yaml: 10 <= u_v <= 18, 5 kg, airspeed_min 9.5), steady wind plus
-  light Dryden gusts (fixed seed), the estimator, the controller, the recorder -> OUT/<kind>.mcap.
+  light Dryden gusts (--wind, default 3,0 m/s; --seed, default 7), the estimator, the controller, the recorder -> OUT/<kind>.mcap.
   Every controller starts from the same pose: 30 m left of the path start, heading 0.5 rad further
   left than the path tangent (pointing away from the path), airspeed 15 m/s.
-Report: curvetrack-report over the five recordings -> OUT/report/ (report.md, metrics.csv, SVGs),
+Phase 3 (learning from flight): deploy/launch/learn_flight.yaml's set-up -- the learner trains from the
+  controller's samples on the 6-DOF airframe with the estimator, in seeded wind and gusts -> OUT/flight_policy.yaml.
+Phase 4 (sweep): deploy/experiments/sweep/run.py, the five controllers (irl with the phase-3 policy) over
+  0 and 3 m/s winds from 4 directions and 2 gust seeds -> OUT/report/sweep/ (--no-flight-learning skips 3 and 4).
+Report: curvetrack-report over the phase-2 recordings -> OUT/report/ (report.md, metrics.csv, SVGs),
   plus OUT/report/README.md with the settings, wall times and the command.
 --quick: a smoke version (batch 200, at most 6 iterations, 40 s flights) for tests.
 --publish: also copy the report to docs/results/paper/ (the committed copy).
@@ -50,7 +55,8 @@ REPO = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 DEPLOY = os.path.join(REPO, "deploy")
 LAUNCHER = os.path.join(DEPLOY, "launch", "curvetrack-launch")
 PUBLISH_DIR = os.path.join(REPO, "docs", "results", "paper")
-CONTROLLERS = ["irl", "plos", "nlgl", "bs"]
+CONTROLLERS = ["irl", "plos", "nlgl", "bs", "npfg"]
+SWEEP = os.path.join(REPO, "deploy", "experiments", "sweep", "run.py")
 NS = "/uav1"
 
 # Phase 2 set-up, one place (documented in the report README). The vehicle -- the HIL box and the
@@ -78,10 +84,17 @@ HIL = {
     "airspeed": 15.0,
     "heading_source": "course",
 }
-FULL = {"duration": 200.0, "learner": {}, "controller_training": {}}
+# Phase 3 (learning from flight) and phase 4 (the sweep): deploy/launch/learn_flight.yaml's set-up, and
+# the controller settings both fly (deploy/params/controller_flight.yaml plus these).
+FLIGHT_CONTROLLER = {}
+FULL = {"duration": 200.0, "learner": {}, "controller_training": {},
+        "flight_learner": {},
+        "sweep": ["--wind-speeds", "0,3", "--wind-directions", "4", "--seeds", "1,2", "--duration", "200"]}
 QUICK = {"duration": 40.0,
          "learner": {"batch_size": 200, "max_iterations": 6, "probe.episodes": 3},
-         "controller_training": {"sample_spacing": 0.0}}
+         "controller_training": {"sample_spacing": 0.0},
+         "flight_learner": {"batch_size": 120, "max_iterations": 2, "episode_duration": 10.0, "probe.episodes": 0},
+         "sweep": ["--winds", "0,0;3,0", "--seeds", "1", "--duration", "60"]}
 
 
 class Stopped(Exception):
@@ -265,6 +278,29 @@ def flight_launch(out, kind, policy, pose, duration):
     }
 
 
+def flight_learning_launch(out, mode):
+    """Phase 3: deploy/launch/learn_flight.yaml with the output in OUT."""
+    return {
+        "grace_period": 10.0,
+        "services": [
+            {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
+             "params_files": [params("planner_hil.yaml"), VEHICLE_FILE]},
+            {"name": "estimator", "executable": "curvetrack-estimator", "namespace": NS,
+             "params_files": [params("estimator.yaml")]},
+            {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
+             "params_files": [params("controller_flight.yaml")], "parameters": dict(FLIGHT_CONTROLLER)},
+            {"name": "learner", "executable": "curvetrack-learner", "params_files": [params("learner_flight.yaml")],
+             "parameters": dict({"output_policy": os.path.join(out, "flight_policy.yaml"),
+                                 "checkpoint_file": os.path.join(out, "flight_checkpoint.yaml")},
+                                **mode["flight_learner"]),
+             "exit_with": True},
+            {"name": "sim", "executable": "curvetrack-sim", "namespace": NS,
+             "params_files": [VEHICLE_FILE, params("sim_flight_training.yaml")],
+             "parameters": {"summary_file": os.path.join(out, "logs", "flight_learning_sim_summary.yaml")}},
+        ],
+    }
+
+
 def write_yaml(path, doc, comment):
     with open(path, "w") as f:
         f.write("# %s (generated by deploy/experiments/paper/run.py)\n" % comment)
@@ -305,6 +341,10 @@ def main(argv):
     parser.add_argument("--publish", action="store_true", help="also copy the report to docs/results/paper/")
     parser.add_argument("--bin-dir", help="executables (default: $CURVETRACK_BIN_DIR, else build/bin)")
     parser.add_argument("--policy", help="skip phase 1 and evaluate this policy YAML as irl")
+    parser.add_argument("--wind", default="3,0", help="phase 2's steady wind E,N [m/s] (default 3,0)")
+    parser.add_argument("--seed", default="7", help="phase 2's gust seed (default 7)")
+    parser.add_argument("--no-flight-learning", action="store_true",
+                        help="skip phases 3 and 4 (learning from flight, the sweep)")
     parser.add_argument("--command", help=argparse.SUPPRESS)  # the user's command line, for the README
     args = parser.parse_args(argv)
 
@@ -321,6 +361,18 @@ def main(argv):
     if args.policy and not os.path.isfile(args.policy):
         sys.stderr.write("run-experiment: error: --policy %s: no such file\n" % args.policy)
         return 2
+    try:
+        wind = [float(v) for v in args.wind.split(",")]
+        if len(wind) != 2 or not all(math.isfinite(v) for v in wind):
+            raise ValueError
+    except ValueError:
+        sys.stderr.write("run-experiment: error: --wind %s: expected two finite numbers E,N [m/s]\n" % args.wind)
+        return 2
+    if not args.seed.isdigit():
+        sys.stderr.write("run-experiment: error: --seed %s: expected a non-negative integer\n" % args.seed)
+        return 2
+    HIL["wind_steady"] = wind
+    HIL["seed"] = int(args.seed)
 
     started_utc = datetime.datetime.now(datetime.timezone.utc)
     out = os.path.abspath(args.out or os.path.join(REPO, "build", "experiments",
@@ -403,10 +455,46 @@ def main(argv):
         walls["phase 2 (evaluation)"] = time.monotonic() - t_phase2
         say("[experiment] phase 2 done %s: %.1f s wall" % (stamp(), walls["phase 2 (evaluation)"]))
 
+        # Phase 3 and 4 ---------------------------------------------------------------------------------
+        report_dir = os.path.join(out, "report")
+        os.makedirs(report_dir, exist_ok=True)
+        flight_policy = None
+        if not args.no_flight_learning:
+            flight_policy = os.path.join(out, "flight_policy.yaml")
+            for stale in ["flight_policy.yaml", "flight_checkpoint.yaml"]:
+                if os.path.exists(os.path.join(out, stale)):
+                    os.remove(os.path.join(out, stale))
+            say("[experiment] phase 3 (learning from flight: 6-DOF with the estimator, wind and gusts, HIL path) "
+                "started %s" % stamp())
+            t0 = time.monotonic()
+            echo = lambda line: ("learner: iteration" in line or "learner: done" in line or important(line))
+            code = launch(flight_learning_launch(out, mode), "phase3_flight_learning", echo)
+            walls["phase 3 (learning from flight)"] = time.monotonic() - t0
+            if code != 0 or not os.path.isfile(flight_policy):
+                raise PhaseFailed("phase 3 failed (launcher exit %d): see %s" % (
+                    code, os.path.join(out, "logs", "phase3_flight_learning.log")))
+            say("[experiment] phase 3 done %s: %.1f s wall -> %s" % (
+                stamp(), walls["phase 3 (learning from flight)"], flight_policy))
+            sweep_dir = os.path.join(report_dir, "sweep")
+            say("[experiment] phase 4 (sweep: the five controllers, irl flying the phase-3 policy) started %s" % stamp())
+            t0 = time.monotonic()
+            sweep_argv = [sys.executable, SWEEP, "--out", sweep_dir, "--bin-dir", bin_dir, "--policy", flight_policy,
+                          "--gusts", "light"] + mode["sweep"]
+            if FLIGHT_CONTROLLER:
+                sweep_argv += ["--controller-set", ";".join("%s:=%s" % kv for kv in sorted(FLIGHT_CONTROLLER.items()))]
+            sweep_argv += ["--command", "deploy/experiments/sweep/run.py " + " ".join(
+                shlex.quote(a) for a in sweep_argv[2:] if a not in (bin_dir,))]
+            code = runner.run(sweep_argv, os.path.join(out, "logs", "phase4_sweep.log"), env,
+                              lambda line: "flights" in line or important(line))
+            walls["phase 4 (sweep)"] = time.monotonic() - t0
+            if code != 0:
+                raise PhaseFailed("phase 4 failed (exit %d): see %s" % (code, os.path.join(out, "logs", "phase4_sweep.log")))
+            say("[experiment] phase 4 done %s: %.1f s wall -> %s" % (
+                stamp(), walls["phase 4 (sweep)"], os.path.join(sweep_dir, "report.md")))
+
         # Report ----------------------------------------------------------------------------------------
         say("[experiment] report started %s" % stamp())
         t0 = time.monotonic()
-        report_dir = os.path.join(out, "report")
         files = [os.path.join(out, k + ".mcap") for k in CONTROLLERS]
         labels = list(CONTROLLERS)
         if os.path.isfile(os.path.join(out, "training.mcap")):
@@ -416,7 +504,7 @@ def main(argv):
         for label in labels:
             report_argv += ["--label", label]
         report_argv += ["--out", report_dir, "--title",
-                        "Paper experiment%s: IRL-trained policy vs PLOS, NLGL, BS on the HIL path" % (
+                        "Paper experiment%s: IRL-trained policy vs PLOS, NLGL, BS, NPFG on the HIL path" % (
                             " (QUICK smoke run)" if args.quick else "")]
         code = runner.run(report_argv, os.path.join(out, "logs", "report.log"), env, important)
         walls["report"] = time.monotonic() - t0
@@ -425,9 +513,11 @@ def main(argv):
         walls["total"] = time.monotonic() - t_all
         if os.path.isfile(policy):
             shutil.copyfile(policy, os.path.join(report_dir, "trained_policy.yaml"))
+        if flight_policy and os.path.isfile(flight_policy):
+            shutil.copyfile(flight_policy, os.path.join(report_dir, "flight_policy.yaml"))
         rows = read_metrics(os.path.join(report_dir, "metrics.csv"))
         write_readme(os.path.join(report_dir, "README.md"), args, command, started_utc, walls, iterations, probe,
-                     pose, mode, summaries, rows, out)
+                     pose, mode, summaries, rows, out, flight_policy)
         with open(os.path.join(out, "run.json"), "w") as f:  # the run's facts, machine-readable
             json.dump({"command": command, "started_utc": started_utc.isoformat(), "quick": args.quick,
                        "wall_s": walls, "iterations": iterations, "probe": probe, "initial_pose": pose, "hil": HIL,
@@ -472,7 +562,28 @@ def machine():
     return "%s, %d cores, %s (load average %s at the end)" % (platform.node() or "?", os.cpu_count() or 0, cpu, load)
 
 
-def write_readme(path, args, command, started, walls, iterations, probe, pose, mode, summaries, rows, out):
+def sweep_headline(report_dir):
+    """The sweep report's first table (y_e RMSE by wind speed), for the README."""
+    try:
+        with open(os.path.join(report_dir, "sweep", "report.md")) as f:
+            text = f.read()
+    except OSError:
+        return []
+    lines = text.split("\n")
+    try:
+        start = lines.index("## y_e RMSE [m] by wind speed")
+    except ValueError:
+        return []
+    table = []
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        table.append(line)
+    return table
+
+
+def write_readme(path, args, command, started, walls, iterations, probe, pose, mode, summaries, rows, out,
+                 flight_policy=None):
     quick = args.quick
     lines = []
     lines.append("# The paper experiment%s" % (" — QUICK smoke run (not the full experiment)" if quick else ""))
@@ -527,10 +638,29 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                  "normal, heading %.2f rad to the left of the path tangent (pointing away from the path)." % (
                      pose[0], pose[1], pose[2], pose[3], HIL["offset"], HIL["heading_error"]))
     lines.append("* **Controllers**: `irl` flies the phase-1 policy (fixed, no learning in flight); `plos`, `nlgl`, `bs` "
-                 "are the baselines of docs/algorithm.md section 8 with their default gains. All four use the same "
+                 "are the baselines of docs/algorithm.md section 8 with their default gains, `npfg` PX4's nonlinear "
+                 "path-following guidance (docs/method.md section 4). All five use the same "
                  "feed-forward and `heading_source: %s` (the error uses the estimator's ground-velocity direction, "
                  "as production trackers do in wind: docs/algorithm.md section 10)." % HIL["heading_source"])
     lines.append("")
+    if flight_policy:
+        lines.append("* **Phase 3 (learning from flight)**: deploy/launch/learn_flight.yaml's set-up (docs/method.md "
+                     "section 4): the learner trains from the controller's samples on the 6-DOF airframe with the "
+                     "estimator, episodes in seeded wind up to 3 m/s and light gusts, `deploy/params/learner_flight.yaml`"
+                     "%s -> [flight_policy.yaml](flight_policy.yaml)." % (
+                         " with QUICK overrides %s" % ", ".join("%s %s" % kv for kv in sorted(mode["flight_learner"].items()))
+                         if quick else ""))
+        lines.append("* **Phase 4 (sweep)**: `deploy/experiments/sweep/run.py` flies the five controllers "
+                     "(`deploy/params/controller_flight.yaml`%s, irl with the phase-3 policy) over `%s`; "
+                     "every row and the confidence intervals: [sweep/report.md](sweep/report.md)." % (
+                         " with " + ", ".join("%s: %s" % kv for kv in sorted(FLIGHT_CONTROLLER.items()))
+                         if FLIGHT_CONTROLLER else "", " ".join(mode["sweep"])))
+    lines.append("")
+    headline = sweep_headline(os.path.dirname(path))
+    if headline:
+        lines.append("## Sweep: y_e RMSE after 20 s [m], mean ± 95 % CI by wind speed (phase 4)")
+        lines += headline
+        lines.append("")
     lines.append("## Per flight (sim run summaries)")
     lines.append("| controller | steps | steps/s | lockstep timeouts | sim clipped commands | outside the airframe | "
                  "min z [m] | crashed |")
@@ -579,7 +709,7 @@ def fmt(v):
 def publish(report_dir):
     os.makedirs(PUBLISH_DIR, exist_ok=True)
     # Drop what an older run wrote (its figures may have other names); hand-written notes stay.
-    generated = {"report.md", "README.md", "metrics.csv", "trained_policy.yaml"}
+    generated = {"report.md", "README.md", "metrics.csv", "trained_policy.yaml", "flight_policy.yaml"}
     for name in os.listdir(PUBLISH_DIR):
         if name.endswith(".svg") or name in generated:
             os.remove(os.path.join(PUBLISH_DIR, name))
@@ -587,6 +717,10 @@ def publish(report_dir):
         src = os.path.join(report_dir, name)
         if os.path.isfile(src):
             shutil.copyfile(src, os.path.join(PUBLISH_DIR, name))
+    if os.path.isdir(os.path.join(report_dir, "sweep")):
+        target = os.path.join(PUBLISH_DIR, "sweep")
+        shutil.rmtree(target, ignore_errors=True)
+        shutil.copytree(os.path.join(report_dir, "sweep"), target, ignore=shutil.ignore_patterns("logs"))
 
 
 if __name__ == "__main__":

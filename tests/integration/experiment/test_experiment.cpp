@@ -1,6 +1,6 @@
-// deploy/experiments/paper/run.py --quick: phase 1 trains (a few iterations), phase 2 flies the four
-// controllers, the report gets one row per controller, and the learned policy never commands outside
-// the box. Also: a bad argument is refused with exit 2 before anything starts.
+// deploy/experiments/paper/run.py --quick: phase 1 trains (a few iterations), phase 2 flies the five
+// controllers, phase 3 learns from flight, phase 4 sweeps, the report gets one row per controller, and
+// the learned policy never commands outside the box. Also: a bad argument is refused with exit 2 before anything starts.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "support/process.hpp"
@@ -69,7 +70,7 @@ bool all_built()
 
 }  // namespace
 
-TEST(PaperExperiment, QuickRunReportsFourControllersAndTheLearnedPolicyStaysInTheBox)
+TEST(PaperExperiment, QuickRunReportsFiveControllersLearnsFromFlightSweepsAndStaysInTheBox)
 {
   if (!all_built()) GTEST_SKIP() << "an executable of the experiment is not built";
   const std::string out = curvetrack::test::make_temp_dir("experiment");
@@ -84,12 +85,17 @@ TEST(PaperExperiment, QuickRunReportsFourControllersAndTheLearnedPolicyStaysInTh
   EXPECT_NE(log.find("phase 1 (learning"), std::string::npos) << log;
   EXPECT_NE(log.find("phase 1 done"), std::string::npos) << log;
   EXPECT_NE(log.find("learner: iteration"), std::string::npos) << log;
-  for (const char* kind : {"irl ", "plos", "nlgl", "bs  "})
+  for (const char* kind : {"irl ", "plos", "nlgl", "bs  ", "npfg"})
     EXPECT_NE(log.find(std::string("[experiment]   ") + kind + " flown"), std::string::npos) << kind << "\n" << log;
+  EXPECT_NE(log.find("phase 3 done"), std::string::npos) << log;
+  EXPECT_NE(log.find("[sweep] 10/10 flights"), std::string::npos) << log;
+  EXPECT_NE(log.find("phase 4 done"), std::string::npos) << log;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/flight_policy.yaml"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/report/sweep/sweep.csv"));
 
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/trained_policy.yaml"));
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/training.mcap"));
-  for (const char* kind : {"irl", "plos", "nlgl", "bs"})
+  for (const char* kind : {"irl", "plos", "nlgl", "bs", "npfg"})
     EXPECT_TRUE(std::filesystem::is_regular_file(out + "/" + kind + ".mcap")) << kind;
   ASSERT_TRUE(std::filesystem::is_regular_file(out + "/report/report.md"));
   ASSERT_TRUE(std::filesystem::is_regular_file(out + "/report/README.md"));
@@ -99,8 +105,8 @@ TEST(PaperExperiment, QuickRunReportsFourControllersAndTheLearnedPolicyStaysInTh
   EXPECT_NE(readme_text.str().find("QUICK"), std::string::npos) << "a quick run must say so";
 
   const auto rows = read_metrics(out + "/report/metrics.csv");
-  ASSERT_EQ(rows.size(), 4u) << "one row per controller (the training run has no flight row)";
-  for (const char* kind : {"irl", "plos", "nlgl", "bs"}) {
+  ASSERT_EQ(rows.size(), 5u) << "one row per controller (the training run has no flight row)";
+  for (const char* kind : {"irl", "plos", "nlgl", "bs", "npfg"}) {
     ASSERT_EQ(rows.count(kind), 1u) << kind;
     EXPECT_GT(std::stoul(rows.at(kind).at("commands")), 0u) << kind;
     EXPECT_EQ(rows.at(kind).at("controller"), kind);
@@ -151,5 +157,22 @@ TEST(PaperExperiment, BadArgumentIsRefusedWithExit2)
   EXPECT_EQ(*rc, 2) << run.describe();
   if (all_built()) {
     EXPECT_NE(run.errors().find("--policy /no/such/policy.yaml: no such file"), std::string::npos) << run.describe();
+  }
+}
+
+TEST(PaperExperiment, BadWindOrSeedIsRefusedWithExit2NamingTheOption)
+{
+  if (!all_built()) GTEST_SKIP() << "an executable of the experiment is not built";
+  for (const auto& [option, value, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"--wind", "3", "--wind 3: expected two finite numbers"},
+           {"--wind", "3,x", "--wind 3,x: expected two finite numbers"},
+           {"--seed", "-1", "--seed -1: expected a non-negative integer"}}) {
+    ChildProcess run({"/usr/bin/env", "python3", kRunScript, option, value},
+                     {{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
+    const auto rc = run.wait_for_exit(30s);
+    ASSERT_TRUE(rc.has_value()) << run.describe();
+    EXPECT_EQ(*rc, 2) << run.describe();
+    EXPECT_NE(run.errors().find(message), std::string::npos) << run.describe();
   }
 }
