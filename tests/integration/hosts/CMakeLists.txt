@@ -12,3 +12,15 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvet
 endforeach()
 curvetrack_uses_regex(test_launch_hosts.cpp)
 
+# The ground/vehicle split (deploy/launch/split_flight*.yaml) against the one-host flight.
+curvetrack_add_gtest(test_integration_split_flight
+  SOURCES test_split_flight.cpp
+  DEPS curvetrack_mcap curvetrack_test_process
+  LABELS integration
+  TIMEOUT 600)
+foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder curvetrack-topic
+    curvetrack-learner)
+  if(TARGET ${dep})
+    add_dependencies(test_integration_split_flight ${dep})
+  endif()
+endforeach()
