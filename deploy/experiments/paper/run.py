@@ -17,8 +17,9 @@ Phase 2 (evaluation): per controller (irl with the phase-1 policy, plos, nlgl, b
   left than the path tangent (pointing away from the path), airspeed 15 m/s.
 Phase 3 (learning from flight): deploy/launch/learn_flight.yaml's set-up -- the learner trains from the
   controller's samples on the 6-DOF airframe with the estimator, in seeded wind and gusts -> OUT/flight_policy.yaml.
-Phase 4 (sweep): deploy/experiments/sweep/run.py, the five controllers (irl with the phase-3 policy) over
-  0 and 3 m/s winds from 4 directions and 2 gust seeds -> OUT/report/sweep/ (--no-flight-learning skips 3 and 4).
+Phase 4 (sweeps): deploy/experiments/sweep/run.py, the five controllers (irl with the phase-3 policy) over
+  0 and 3 m/s winds from 4 directions and 2 gust seeds, with the paper's VTP -> OUT/report/sweep/ and with
+  vtp: progress (beyond the paper) -> OUT/report/sweep_progress/ (--no-flight-learning skips 3 and 4).
 Report: curvetrack-report over the phase-2 recordings -> OUT/report/ (report.md, metrics.csv, SVGs),
   plus OUT/report/README.md with the settings, wall times and the command.
 --quick: a smoke version (batch 200, at most 6 iterations, 40 s flights) for tests.
@@ -84,9 +85,11 @@ HIL = {
     "airspeed": 15.0,
     "heading_source": "course",
 }
-# Phase 3 (learning from flight) and phase 4 (the sweep): deploy/launch/learn_flight.yaml's set-up, and
-# the controller settings both fly (deploy/params/controller_flight.yaml plus these).
+# Phase 3 (learning from flight): deploy/launch/learn_flight.yaml's set-up. Phase 4 sweeps twice, with
+# deploy/params/controller_flight.yaml plus each variant's settings: the paper's time-parameterised VTP,
+# and the progress-adaptive target point (beyond the paper, docs/method.md section 4).
 FLIGHT_CONTROLLER = {}
+SWEEPS = [("sweep", "the paper's VTP", {}), ("sweep_progress", "vtp: progress", {"vtp": "progress"})]
 FULL = {"duration": 200.0, "learner": {}, "controller_training": {},
         "flight_learner": {},
         "sweep": ["--wind-speeds", "0,3", "--wind-directions", "4", "--seeds", "1,2", "--duration", "200"]}
@@ -475,22 +478,26 @@ def main(argv):
                     code, os.path.join(out, "logs", "phase3_flight_learning.log")))
             say("[experiment] phase 3 done %s: %.1f s wall -> %s" % (
                 stamp(), walls["phase 3 (learning from flight)"], flight_policy))
-            sweep_dir = os.path.join(report_dir, "sweep")
-            say("[experiment] phase 4 (sweep: the five controllers, irl flying the phase-3 policy) started %s" % stamp())
+            say("[experiment] phase 4 (sweeps: the five controllers, irl flying the phase-3 policy, with the paper's "
+                "VTP and with vtp: progress) started %s" % stamp())
             t0 = time.monotonic()
-            sweep_argv = [sys.executable, SWEEP, "--out", sweep_dir, "--bin-dir", bin_dir, "--policy", flight_policy,
-                          "--gusts", "light"] + mode["sweep"]
-            if FLIGHT_CONTROLLER:
-                sweep_argv += ["--controller-set", ";".join("%s:=%s" % kv for kv in sorted(FLIGHT_CONTROLLER.items()))]
-            sweep_argv += ["--command", "deploy/experiments/sweep/run.py " + " ".join(
-                shlex.quote(a) for a in sweep_argv[2:] if a not in (bin_dir,))]
-            code = runner.run(sweep_argv, os.path.join(out, "logs", "phase4_sweep.log"), env,
-                              lambda line: "flights" in line or important(line))
-            walls["phase 4 (sweep)"] = time.monotonic() - t0
-            if code != 0:
-                raise PhaseFailed("phase 4 failed (exit %d): see %s" % (code, os.path.join(out, "logs", "phase4_sweep.log")))
+            for folder, label, settings in SWEEPS:
+                sweep_dir = os.path.join(report_dir, folder)
+                sweep_argv = [sys.executable, SWEEP, "--out", sweep_dir, "--bin-dir", bin_dir, "--policy", flight_policy,
+                              "--gusts", "light"] + mode["sweep"]
+                if settings:
+                    sweep_argv += ["--controller-set", ";".join("%s:=%s" % kv for kv in sorted(settings.items()))]
+                sweep_argv += ["--command", "deploy/experiments/sweep/run.py " + " ".join(
+                    shlex.quote(a) for a in sweep_argv[2:] if a not in (bin_dir, "--bin-dir"))]
+                say("[experiment]   sweep with %s -> %s" % (label, sweep_dir))
+                code = runner.run(sweep_argv, os.path.join(out, "logs", "phase4_%s.log" % folder), env,
+                                  lambda line: "flights" in line or important(line))
+                if code != 0:
+                    raise PhaseFailed("phase 4 failed (exit %d): see %s" % (
+                        code, os.path.join(out, "logs", "phase4_%s.log" % folder)))
+            walls["phase 4 (sweeps)"] = time.monotonic() - t0
             say("[experiment] phase 4 done %s: %.1f s wall -> %s" % (
-                stamp(), walls["phase 4 (sweep)"], os.path.join(sweep_dir, "report.md")))
+                stamp(), walls["phase 4 (sweeps)"], ", ".join(os.path.join(report_dir, f, "report.md") for f, _, _ in SWEEPS)))
 
         # Report ----------------------------------------------------------------------------------------
         say("[experiment] report started %s" % stamp())
@@ -562,10 +569,10 @@ def machine():
     return "%s, %d cores, %s (load average %s at the end)" % (platform.node() or "?", os.cpu_count() or 0, cpu, load)
 
 
-def sweep_headline(report_dir):
-    """The sweep report's first table (y_e RMSE by wind speed), for the README."""
+def sweep_headline(report_dir, folder):
+    """A sweep report's first table (y_e RMSE by wind speed), for the README."""
     try:
-        with open(os.path.join(report_dir, "sweep", "report.md")) as f:
+        with open(os.path.join(report_dir, folder, "report.md")) as f:
             text = f.read()
     except OSError:
         return []
@@ -650,17 +657,19 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
                      "%s -> [flight_policy.yaml](flight_policy.yaml)." % (
                          " with QUICK overrides %s" % ", ".join("%s %s" % kv for kv in sorted(mode["flight_learner"].items()))
                          if quick else ""))
-        lines.append("* **Phase 4 (sweep)**: `deploy/experiments/sweep/run.py` flies the five controllers "
-                     "(`deploy/params/controller_flight.yaml`%s, irl with the phase-3 policy) over `%s`; "
-                     "every row and the confidence intervals: [sweep/report.md](sweep/report.md)." % (
-                         " with " + ", ".join("%s: %s" % kv for kv in sorted(FLIGHT_CONTROLLER.items()))
-                         if FLIGHT_CONTROLLER else "", " ".join(mode["sweep"])))
+        lines.append("* **Phase 4 (sweeps)**: `deploy/experiments/sweep/run.py` flies the five controllers "
+                     "(`deploy/params/controller_flight.yaml`, irl with the phase-3 policy) on the airframe of phase 2 "
+                     "over `%s`, once with the paper's time-parameterised VTP ([sweep/report.md](sweep/report.md)) and "
+                     "once with `vtp: progress`, the progress-adaptive target point that is beyond the paper "
+                     "([sweep_progress/report.md](sweep_progress/report.md)); every row and the confidence intervals "
+                     "are there." % " ".join(mode["sweep"]))
     lines.append("")
-    headline = sweep_headline(os.path.dirname(path))
-    if headline:
-        lines.append("## Sweep: y_e RMSE after 20 s [m], mean ± 95 % CI by wind speed (phase 4)")
-        lines += headline
-        lines.append("")
+    for folder, label, _ in SWEEPS:
+        headline = sweep_headline(os.path.dirname(path), folder)
+        if headline:
+            lines.append("## Sweep with %s: y_e RMSE after 20 s [m], mean ± 95 %% CI by wind speed (phase 4)" % label)
+            lines += headline
+            lines.append("")
     lines.append("## Per flight (sim run summaries)")
     lines.append("| controller | steps | steps/s | lockstep timeouts | sim clipped commands | outside the airframe | "
                  "min z [m] | crashed |")
@@ -717,10 +726,11 @@ def publish(report_dir):
         src = os.path.join(report_dir, name)
         if os.path.isfile(src):
             shutil.copyfile(src, os.path.join(PUBLISH_DIR, name))
-    if os.path.isdir(os.path.join(report_dir, "sweep")):
-        target = os.path.join(PUBLISH_DIR, "sweep")
-        shutil.rmtree(target, ignore_errors=True)
-        shutil.copytree(os.path.join(report_dir, "sweep"), target, ignore=shutil.ignore_patterns("logs"))
+    for folder, _, _ in SWEEPS:
+        if os.path.isdir(os.path.join(report_dir, folder)):
+            target = os.path.join(PUBLISH_DIR, folder)
+            shutil.rmtree(target, ignore_errors=True)
+            shutil.copytree(os.path.join(report_dir, folder), target, ignore=shutil.ignore_patterns("logs"))
 
 
 if __name__ == "__main__":

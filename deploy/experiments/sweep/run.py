@@ -150,8 +150,9 @@ def parse_args(argv):
     parser.add_argument("--starts", default="30,0.5", help="initial errors 'OFFSET,HEADING;...' [m, rad]")
     parser.add_argument("--paths", default=os.path.join(DEPLOY, "paths", "hil.yaml"), help="path files, comma-separated")
     parser.add_argument("--duration", type=float, default=200.0, help="flight duration [s] (default 200)")
-    parser.add_argument("--sim-params", default=os.path.join(DEPLOY, "params", "sim_flight_training.yaml"),
-                        help="the sim's parameters (default: deploy/params/sim_flight_training.yaml, the 7 kg airframe)")
+    parser.add_argument("--sim-params", default=os.path.join(DEPLOY, "params", "airframe_hil.yaml"),
+                        help="the sim's parameters (default: deploy/params/airframe_hil.yaml, the HIL box and the 5 kg "
+                             "airframe that holds it, as the paper experiment's phase 2)")
     parser.add_argument("--controller-params", default=os.path.join(DEPLOY, "params", "controller_flight.yaml"),
                         help="the controller's parameters, for every kind (default: deploy/params/controller_flight.yaml)")
     parser.add_argument("--controller-set", default="",
@@ -202,7 +203,7 @@ def rows_of(args):
                 for seed in args.seed_list:
                     for kind in args.controller_list:
                         yield {"controller": kind, "wind_e": wind[0], "wind_n": wind[1],
-                               "wind_speed": round(math.hypot(*wind), 6), "gusts": args.gusts, "seed": seed,
+                               "wind_speed": round(math.hypot(*wind), 3), "gusts": args.gusts, "seed": seed,
                                "path": os.path.relpath(path, REPO) if path.startswith(REPO + os.sep) else path,
                                "start_offset": start[0], "start_heading": start[1], "_path": path}
 

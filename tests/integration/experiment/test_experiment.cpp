@@ -89,6 +89,7 @@ TEST(PaperExperiment, QuickRunReportsFiveControllersLearnsFromFlightSweepsAndSta
     EXPECT_NE(log.find(std::string("[experiment]   ") + kind + " flown"), std::string::npos) << kind << "\n" << log;
   EXPECT_NE(log.find("phase 3 done"), std::string::npos) << log;
   EXPECT_NE(log.find("[sweep] 10/10 flights"), std::string::npos) << log;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/report/sweep_progress/sweep.csv"));
   EXPECT_NE(log.find("phase 4 done"), std::string::npos) << log;
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/flight_policy.yaml"));
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/report/sweep/sweep.csv"));
