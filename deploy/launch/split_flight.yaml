@@ -8,6 +8,7 @@
 #   deploy/curvetrack-launch deploy/launch/split_flight.yaml kind:=plos duration:=60
 #   deploy/curvetrack-launch deploy/launch/split_flight.yaml record:=run.mcap     # recorded on the ground
 #   deploy/curvetrack-launch deploy/launch/split_flight.yaml learn:=true          # learn_flight.yaml, split
+#   deploy/curvetrack-launch deploy/launch/split_flight.yaml mode:=realtime record_vehicle:=onboard.mcap
 #   deploy/curvetrack-launch deploy/launch/split_flight.yaml --help               # the arguments
 # split_flight_discovery_server.yaml: the same with the Fast DDS Discovery Server on the ground.
 arguments:
@@ -15,6 +16,8 @@ arguments:
   policy: {default: "$(repo)/deploy/policies/default.yaml", doc: "kind irl: the policy flown (\"\" = the LQR initial policy)"}
   duration: {default: 120.0, doc: "sim seconds to fly (learn:=false)"}
   record: {default: "", doc: "an MCAP file the ground recorder writes (relative: to the working directory); the sim waits for it"}
+  mode: {default: lockstep, choices: [lockstep, realtime], doc: "the sim's loop: lockstep, or realtime (50 Hz wall clock)"}
+  record_vehicle: {default: "", doc: "an MCAP file the vehicle's own recorder writes: the onboard loop's state, commands and truth"}
   learn: {default: false, choices: [false, true], doc: "learn from flight as learn_flight.yaml (the learner on the ground) instead of one flight"}
   out: {default: ".", doc: "learn:=true: folder for flight_policy.yaml and flight_checkpoint.yaml"}
   ground_ns: {default: ct-ground, doc: "network namespace of the ground host (made and deleted by the launcher)"}
@@ -47,6 +50,12 @@ services:
     executable: curvetrack-recorder
     args: [--output, "$(arg record)", --namespaces, /uav1, --deny, /uav1/learning/samples]
   # Vehicle: the onboard loop
+  - name: onboard_recorder         # the loop as the vehicle saw it, whatever the link does
+    if: $(arg record_vehicle) != ''
+    host: vehicle
+    executable: curvetrack-recorder
+    node_name: onboard_recorder
+    args: [--output, "$(arg record_vehicle)", --allow, "/uav1/state,/uav1/control/command,/uav1/sim/truth"]
   - name: estimator
     host: vehicle
     executable: curvetrack-estimator
@@ -79,12 +88,12 @@ services:
     executable: curvetrack-sim
     namespace: /uav1
     params_files: [$(repo)/deploy/params/airframe_hil.yaml, $(repo)/deploy/params/sim_flight_training.yaml]
-    parameters: {wait_for_recorder: "$(if $(arg record) recorder)"}
+    parameters: {mode: $(arg mode), wait_for_recorder: "$(if $(arg record) recorder)"}
   - name: sim
     if: $(arg learn) == false
     host: vehicle
     executable: curvetrack-sim
     namespace: /uav1
     params_files: [$(repo)/deploy/params/sim_fixed_wing.yaml, $(repo)/deploy/params/airframe_hil.yaml]
-    parameters: {duration: $(arg duration), initial_poses: [0.0, 0.0, 0.0, 15.0], wait_for_recorder: "$(if $(arg record) recorder)"}
+    parameters: {mode: $(arg mode), duration: $(arg duration), initial_poses: [0.0, 0.0, 0.0, 15.0], wait_for_recorder: "$(if $(arg record) recorder)"}
     exit_with: true

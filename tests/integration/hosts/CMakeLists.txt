@@ -24,3 +24,15 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvet
     add_dependencies(test_integration_split_flight ${dep})
   endif()
 endforeach()
+
+# Network faults on the split's link (nftables in the vehicle's namespace) during a realtime flight.
+curvetrack_add_gtest(test_integration_link_faults
+  SOURCES test_link_faults.cpp
+  DEPS curvetrack_mcap curvetrack_dds curvetrack_test_process
+  LABELS integration
+  TIMEOUT 300)
+foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder)
+  if(TARGET ${dep})
+    add_dependencies(test_integration_link_faults ${dep})
+  endif()
+endforeach()
