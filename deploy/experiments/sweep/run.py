@@ -458,6 +458,7 @@ def write_figures(args, rows, results):
 
 def write_readme(args, rows, wall, command):
     rel = lambda p: os.path.relpath(p, REPO) if p.startswith(REPO + os.sep) else p  # noqa: E731
+    command = command.replace(REPO + os.sep, "")  # a published README names the repository's files, not this machine's
     text = f"""# Sweep
 
 Made with (from the repository root):
