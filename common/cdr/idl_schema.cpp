@@ -197,8 +197,8 @@ class Parser {
 
   void definitions(bool in_module)
   {
-    static const std::set<std::string> unsupported = {"enum",   "union",     "typedef", "const",    "bitmask",
-                                                      "bitset", "interface", "exception", "valuetype", "native"};
+    static const std::set<std::string> unsupported = {"enum",      "union",     "typedef",   "bitmask", "bitset",
+                                                      "interface", "exception", "valuetype", "native"};
     for (;;) {
       annotations();
       if (peek().kind == Token::Kind::kEnd) {
@@ -227,8 +227,12 @@ class Parser {
         structure();
         continue;
       }
+      if (at("const")) {
+        constant();
+        continue;
+      }
       if (peek().kind == Token::Kind::kIdent && unsupported.count(peek().text))
-        fail("IDL '" + peek().text + "' is not supported by this decoder (only modules and structs)");
+        fail("IDL '" + peek().text + "' is not supported by this decoder (only modules, structs and constants)");
       fail("unexpected '" + peek().text + "'");
     }
   }
@@ -238,6 +242,30 @@ class Parser {
     std::string out;
     for (const auto& s : scope_) out += (out.empty() ? "" : "::") + s;
     return out;
+  }
+
+  // const <primitive or string type> NAME = <literal>; (rosidl puts a message's constants into a
+  // module <Message>_Constants). The value is kept as written: a literal, optionally negative.
+  void constant()
+  {
+    expect("const");
+    const int line = peek().line;
+    const TypeRef t = type();
+    if (t.kind != TypeRef::Kind::kPrimitive && t.kind != TypeRef::Kind::kString)
+      throw IdlError(source_, line, "a constant must have a primitive or string type");
+    const std::string name = identifier("a constant name");
+    expect("=");
+    std::string value;
+    if (at("-")) value = take().text;
+    if (peek().kind != Token::Kind::kNumber && peek().kind != Token::Kind::kString &&
+        !(peek().kind == Token::Kind::kIdent && (peek().text == "TRUE" || peek().text == "FALSE")))
+      fail("expected a literal value for constant " + name);
+    const Token v = take();
+    value += v.kind == Token::Kind::kString ? "\"" + v.text + "\"" : v.text;
+    expect(";");
+    const std::string qualified = scope_.empty() ? name : scope_text() + "::" + name;
+    if (!schema_.constants_.emplace(qualified, value).second)
+      throw IdlError(source_, line, "constant " + qualified + " is defined twice");
   }
 
   void structure()

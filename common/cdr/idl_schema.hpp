@@ -1,7 +1,7 @@
 // A type description parsed from OMG IDL text: the subset the topic contract uses (modules,
-// @final structs, primitive types, strings, sequences, fixed arrays, scoped names), enough to
-// decode a CDR payload field by field. Other constructs (enum, union, typedef, ...) are refused
-// with a message naming the line, never silently misread.
+// @final structs, primitive types, strings, sequences, fixed arrays, scoped names, constants of
+// a primitive or string type), enough to decode a CDR payload field by field. Other constructs
+// (enum, union, typedef, ...) are refused with a message naming the line, never silently misread.
 #pragma once
 
 #include <cstdint>
@@ -60,10 +60,14 @@ class IdlSchema {
   // nullptr if the text does not define it.
   const StructDef* find(const std::string& name) const;
   const std::map<std::string, StructDef>& structs() const { return structs_; }
+  // Constants by fully qualified name ("curvetrack_msgs::msg::VehicleState_Constants::STATUS_OK"),
+  // their value as written ("0", "-1.5", "\"text\""). Not needed to decode; kept for tools.
+  const std::map<std::string, std::string>& constants() const { return constants_; }
 
  private:
   friend class Parser;
   std::map<std::string, StructDef> structs_;
+  std::map<std::string, std::string> constants_;
 };
 
 }  // namespace curvetrack::cdr

@@ -97,6 +97,12 @@ void ReaderEndpoint::reject_exception(const char* where) noexcept
   node_->rejections()->reject(topic_name_, std::string("exception in ") + where, why);
 }
 
+void ReaderEndpoint::reject_by_rule(const std::string& field, const std::string& why) noexcept
+{
+  rejected_.fetch_add(1);
+  node_->rejections()->reject(topic_name_, field, why);
+}
+
 bool ReaderEndpoint::wait_for_data(std::chrono::milliseconds timeout)
 {
   eprosima::fastrtps::Duration_t t(static_cast<int32_t>(timeout.count() / 1000),

@@ -124,7 +124,8 @@ class ReaderEndpoint : public EndpointBase {
     return status_->wait_for_matched(n, timeout);
   }
   uint64_t received_count() const { return received_.load(); }
-  // Samples of this reader dropped because handing them over threw (see reject_exception).
+  // Samples of this reader dropped because handing them over threw (see reject_exception) or
+  // they broke a rule of dds/sample_rules.hpp (reject_by_rule).
   uint64_t rejected_count() const { return rejected_.load(); }
 
  protected:
@@ -141,6 +142,8 @@ class ReaderEndpoint : public EndpointBase {
   // the current exception is dropped, counted here and in the node's SampleRejections, and
   // logged once. Call only from a catch block; never throws.
   void reject_exception(const char* where) noexcept;
+  // A sample that broke a rule (dds/sample_rules.hpp): dropped, counted as reject_exception does.
+  void reject_by_rule(const std::string& field, const std::string& why) noexcept;
 
  private:
   class Listener;

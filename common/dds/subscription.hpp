@@ -5,6 +5,7 @@
 
 #include "dds/endpoint.hpp"
 #include "dds/publisher.hpp"
+#include "dds/sample_rules.hpp"
 
 namespace curvetrack::dds {
 
@@ -23,8 +24,14 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
   using Callback = std::function<void(const Msg&, const MessageInfo&)>;
 
   // Take style (also usable alongside a callback, which then races for samples: don't).
-  // Thread-safe. False if no sample is waiting.
-  bool take(Msg& out, MessageInfo* info = nullptr) { return take_untyped(&out, info); }
+  // Thread-safe. False if no sample is waiting. Samples that break a rule are dropped and
+  // counted, as in callback style.
+  bool take(Msg& out, MessageInfo* info = nullptr)
+  {
+    while (take_untyped(&out, info))
+      if (passes_rules(out)) return true;
+    return false;
+  }
 
   // Blocks until a sample is waiting or the timeout passes.
   bool wait_for_message(std::chrono::milliseconds timeout) { return wait_for_data(timeout); }
@@ -38,9 +45,22 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
   {
   }
 
+  // A sample that breaks a rule of dds/sample_rules.hpp is dropped and counted on its topic.
+  bool passes_rules(const Msg& msg) noexcept
+  {
+    try {
+      const std::optional<SampleProblem> problem = sample_problem(msg);
+      if (!problem) return true;
+      reject_by_rule(problem->field, problem->why);
+    } catch (...) {  // no memory for the message text
+      reject_exception("rules");
+    }
+    return false;
+  }
+
   // Runs on the listener thread (serialised by the base): hand every waiting sample over. No
-  // sample may take the service down: one whose callback throws is dropped and counted
-  // (reject_exception), and the next is handed over.
+  // sample may take the service down: one that breaks a rule is dropped and counted
+  // (passes_rules), one whose callback throws too (reject_exception), and the next is handed over.
   void drain()
   {
     Msg msg;
@@ -52,6 +72,7 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
         reject_exception("take");
         return;
       }
+      if (!passes_rules(msg)) continue;
       try {
         this->callback(msg, info);
       } catch (...) {

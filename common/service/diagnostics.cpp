@@ -4,6 +4,13 @@
 
 namespace curvetrack::service {
 
+// Level is published as Diagnostics.level: the codes of idl/Diagnostics.idl.
+namespace LevelCode = curvetrack_msgs::msg::Diagnostics_Constants;
+static_assert(static_cast<std::uint8_t>(Level::kOk) == LevelCode::LEVEL_OK &&
+              static_cast<std::uint8_t>(Level::kWarn) == LevelCode::LEVEL_WARN &&
+              static_cast<std::uint8_t>(Level::kError) == LevelCode::LEVEL_ERROR &&
+              static_cast<std::uint8_t>(Level::kStale) == LevelCode::LEVEL_STALE);
+
 Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period)
     : service_(std::move(service)),
       node_name_(node.fully_qualified_name()),

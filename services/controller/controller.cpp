@@ -98,7 +98,8 @@ std::string OnboardController::set_path(const msg::Path& m)
     policy_ = def;
   }
   rebuild_controller();
-  if (pending_episode_ && (pending_episode_->path_id() == path_id_ || pending_episode_->kind() == 0)) {
+  if (pending_episode_ && (pending_episode_->path_id() == path_id_ ||
+                           pending_episode_->kind() == msg::EpisodeStart_Constants::KIND_RESET_POSE)) {
     msg::EpisodeStart ep = *pending_episode_;
     pending_episode_.reset();
     have_episode_ = false;
@@ -198,7 +199,7 @@ bool OnboardController::on_episode(const msg::EpisodeStart& m)
     return reject(counters_.rejected_episodes, "header.stamp", why);
   const std::int64_t t_r = time::from_idl(m.header().stamp());
   if (have_episode_ && m.episode() == episode_ && t_r == episode_stamp_ns_) return false;
-  if (!path_ || (m.kind() == 1 && m.path_id() != path_id_)) {
+  if (!path_ || (m.kind() == msg::EpisodeStart_Constants::KIND_RESET_FRENET && m.path_id() != path_id_)) {
     pending_episode_ = m;  // applied when its path arrives
     return false;
   }
@@ -207,7 +208,8 @@ bool OnboardController::on_episode(const msg::EpisodeStart& m)
   episode_stamp_ns_ = t_r;
   ++counters_.episodes;
   double s0 = m.s0();
-  if (m.kind() == 0) s0 = path_->nearest(m.x(), m.y());  // a pose reset: the VTP starts abeam the vehicle
+  // A pose reset: the VTP starts abeam the vehicle.
+  if (m.kind() == msg::EpisodeStart_Constants::KIND_RESET_POSE) s0 = path_->nearest(m.x(), m.y());
   restart_vtp(s0, t_r);
   close_interval(interval_open_);
   have_next_interval_ = false;
@@ -293,16 +295,17 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     ++counters_.old_states;
     return std::nullopt;
   }
-  // VehicleState.status: 2 INITIALIZING (no fix yet: zeros), 3 FAILED. Such a state must not
+  // VehicleState.status INITIALIZING (no fix yet: zeros) or FAILED. Such a state must not
   // anchor the VTP or enter an IRL sample; it is answered with the safe command, stamped for it,
   // so a lockstep sim keeps stepping while the estimator starts.
-  if (m.status() == 2 || m.status() == 3) {
+  namespace Status = msg::VehicleState_Constants;
+  if (m.status() == Status::STATUS_INITIALIZING || m.status() == Status::STATUS_FAILED) {
     ++counters_.unusable_states;
     last_stamp_ns_ = t_ns;
     close_interval(interval_open_);
     StepOutput out;
     // Labelled apart from the stale-state "safe" command: this one is expected at start-up.
-    out.command = make_safe(t_ns, m.status() == 2 ? "initializing" : "failed");
+    out.command = make_safe(t_ns, m.status() == Status::STATUS_INITIALIZING ? "initializing" : "failed");
     out.has_tracking = false;
     return out;
   }

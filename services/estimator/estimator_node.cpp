@@ -9,6 +9,14 @@ namespace curvetrack::estimator {
 
 namespace msg = curvetrack_msgs::msg;
 
+// The EKF's status is published as VehicleState.status: the same codes.
+namespace StateStatus = msg::VehicleState_Constants;
+static_assert(static_cast<std::uint8_t>(estimation::EstimateStatus::kOk) == StateStatus::STATUS_OK &&
+              static_cast<std::uint8_t>(estimation::EstimateStatus::kDegraded) == StateStatus::STATUS_DEGRADED &&
+              static_cast<std::uint8_t>(estimation::EstimateStatus::kInitializing) ==
+                  StateStatus::STATUS_INITIALIZING &&
+              static_cast<std::uint8_t>(estimation::EstimateStatus::kFailed) == StateStatus::STATUS_FAILED);
+
 namespace {
 // Callers check the stamp first (dds::accept_stamp): from_idl throws on an invalid one.
 double seconds(const builtin_interfaces::msg::Time& t) { return time::to_seconds(time::from_idl(t)); }

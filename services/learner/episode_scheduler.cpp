@@ -124,7 +124,7 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
       // Open paths: keep the VTP from running off the end during the episode.
       const learning::TrackingStart start = v.sampler->next(v.path->closed() ? 0.0 : v.v_d * episode_duration_);
       msg::SimCommand c;
-      c.kind(1);  // RESET_FRENET
+      c.kind(msg::SimCommand_Constants::KIND_RESET_FRENET);
       c.vehicle(name);
       c.episode(next_episode_++);
       c.path_id(v.path_id);
@@ -141,7 +141,7 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
         const double speed = air_->wind_min + (air_->wind_max - air_->wind_min) * unit(key);
         const double direction = 2.0 * kPi * unit(key + 1);
         msg::SimCommand w;
-        w.kind(4);  // SET_WIND: steady now, gusts of this seed from the reset that follows
+        w.kind(msg::SimCommand_Constants::KIND_SET_WIND);  // steady now, gusts of this seed from the reset that follows
         w.vehicle(name);
         w.wind_x(speed * std::cos(direction));
         w.wind_y(speed * std::sin(direction));

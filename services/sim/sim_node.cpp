@@ -19,6 +19,18 @@ namespace curvetrack::sim {
 namespace msg = curvetrack_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
+// The sim's own enums carry the codes of idl/SimCommand.idl.
+static_assert(static_cast<std::uint8_t>(CommandKind::kResetPose) == msg::SimCommand_Constants::KIND_RESET_POSE &&
+              static_cast<std::uint8_t>(CommandKind::kResetFrenet) == msg::SimCommand_Constants::KIND_RESET_FRENET &&
+              static_cast<std::uint8_t>(CommandKind::kPause) == msg::SimCommand_Constants::KIND_PAUSE &&
+              static_cast<std::uint8_t>(CommandKind::kResume) == msg::SimCommand_Constants::KIND_RESUME &&
+              static_cast<std::uint8_t>(CommandKind::kSetWind) == msg::SimCommand_Constants::KIND_SET_WIND);
+static_assert(static_cast<std::uint8_t>(GustLevel::kNone) == msg::SimCommand_Constants::GUSTS_NONE &&
+              static_cast<std::uint8_t>(GustLevel::kLight) == msg::SimCommand_Constants::GUSTS_LIGHT &&
+              static_cast<std::uint8_t>(GustLevel::kModerate) == msg::SimCommand_Constants::GUSTS_MODERATE);
+static_assert(msg::EpisodeStart_Constants::KIND_RESET_POSE == msg::SimCommand_Constants::KIND_RESET_POSE &&
+              msg::EpisodeStart_Constants::KIND_RESET_FRENET == msg::SimCommand_Constants::KIND_RESET_FRENET);
+
 std::int64_t seconds_to_stamp_ns(double seconds) { return std::llround(seconds * 1e9); }
 
 namespace {
@@ -94,7 +106,7 @@ msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t 
   m.course(std::atan2(t.vy, t.vx));
   m.ground_speed(std::hypot(t.vx, t.vy));
   m.covariance().fill(0.0);
-  m.status(0);
+  m.status(msg::VehicleState_Constants::STATUS_OK);
   return m;
 }
 

@@ -10,6 +10,8 @@
 //          talk only: --topic NAME (one type: publish on NAME instead of the type's name)
 //                     --stamp-nanosec N (header.stamp.nanosec of every sample: N >= 1e9 makes a
 //                     malformed sample, as a hostile participant could send)
+//                     --absurd position|code|oversized (finite but absurd values: x = 1e300, an
+//                     undefined status/kind/level code, 20000 waypoints/control points/weights)
 // Prints one line per event ("published Path 0", "equal Path 0", "incompatible Path RELIABILITY")
 // and exits 0 on success, 1 on a mismatch or timeout, 2 on bad arguments.
 #include <chrono>
@@ -25,6 +27,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "core/input_error.hpp"
@@ -53,12 +56,14 @@ struct Options {
   std::string profile;
   std::string topic;
   long stamp_nanosec = -1;  // -1: as make_sample made it
+  std::string absurd;       // "": as make_sample made it
 };
 
 const char* const kUsage =
     "usage: curvetrack-dds-probe talk|listen [--types all|A,B] [--qos sensor|reliable|latched|samples|durable] "
     "[--seed N] [--count N] [--ns NS] [--wait-subscribers N] [--wait-publishers N] [--go-file FILE] [--timeout-ms N] "
-    "[--expect-incompatible] [--stay] [--dds-profile FILE] [--topic NAME] [--stamp-nanosec N]\n";
+    "[--expect-incompatible] [--stay] [--dds-profile FILE] [--topic NAME] [--stamp-nanosec N]\n"
+    "[--absurd position|code|oversized]\n";
 
 [[noreturn]] void usage_error(const std::string& why)
 {
@@ -113,11 +118,15 @@ Options parse(int argc, char** argv)
       o.topic = value(i);
     else if (a == "--stamp-nanosec")
       o.stamp_nanosec = integer(i);
+    else if (a == "--absurd")
+      o.absurd = value(i);
     else usage_error("unknown option '" + a + "'");
   }
   if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples" && o.qos != "durable")
     usage_error("--qos must be sensor, reliable, latched, samples or durable, got '" + o.qos + "'");
   if (!o.topic.empty() && o.types.size() != 1) usage_error("--topic needs exactly one type in --types");
+  if (!o.absurd.empty() && o.absurd != "position" && o.absurd != "code" && o.absurd != "oversized")
+    usage_error("--absurd must be position, code or oversized, got '" + o.absurd + "'");
   return o;
 }
 
@@ -147,6 +156,47 @@ template <class Msg>
 void set_stamp_nanosec(Msg&, std::uint32_t, long)
 {}
 
+// Finite but absurd values (dds/sample_rules.hpp refuses them). False if the type has none of that kind.
+template <class Msg>
+bool make_absurd(Msg& m, const std::string& what)
+{
+  namespace msg = curvetrack_msgs::msg;
+  constexpr std::size_t kOversized = 20000;
+  if (what == "position") {
+    if constexpr (std::is_same_v<Msg, msg::VehicleState> || std::is_same_v<Msg, msg::SimCommand> ||
+                  std::is_same_v<Msg, msg::EpisodeStart> || std::is_same_v<Msg, msg::SimTruth>) {
+      m.x(1e300);
+      return true;
+    } else if constexpr (std::is_same_v<Msg, msg::MissionRequest>) {
+      m.waypoints().front().x(1e300);
+      return true;
+    }
+  } else if (what == "code") {
+    if constexpr (std::is_same_v<Msg, msg::VehicleState>) {
+      m.status(9);
+      return true;
+    } else if constexpr (std::is_same_v<Msg, msg::SimCommand> || std::is_same_v<Msg, msg::EpisodeStart>) {
+      m.kind(9);
+      return true;
+    } else if constexpr (std::is_same_v<Msg, msg::Diagnostics>) {
+      m.level(9);
+      return true;
+    }
+  } else if (what == "oversized") {
+    if constexpr (std::is_same_v<Msg, msg::MissionRequest>) {
+      m.waypoints().resize(kOversized);
+      return true;
+    } else if constexpr (std::is_same_v<Msg, msg::Path>) {
+      m.control_points().resize(kOversized);
+      return true;
+    } else if constexpr (std::is_same_v<Msg, msg::Policy>) {
+      m.weights().resize(kOversized);
+      return true;
+    }
+  }
+  return false;
+}
+
 bool wanted(const Options& o, const std::string& type) { return o.types.empty() || o.types.count(type) > 0; }
 
 int talk(const Options& o, dds::Node& node)
@@ -157,12 +207,17 @@ int talk(const Options& o, dds::Node& node)
     using Msg = typename decltype(tag)::type;
     const std::string type = std::string(dds::MessageTraits<Msg>::kName);
     if (!wanted(o, type)) return;
+    if (!o.absurd.empty()) {
+      Msg probe = curvetrack::test::make_sample<Msg>(o.seed);
+      if (!make_absurd(probe, o.absurd)) usage_error("--absurd " + o.absurd + " has no value for " + type);
+    }
     std::shared_ptr<dds::Publisher<Msg>> pub =
         node.create_publisher<Msg>(o.topic.empty() ? type : o.topic, preset(o.qos));
     writers.push_back(pub);
     publish.push_back([pub, type, &o](int k) {
       Msg sample = curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k));
       if (o.stamp_nanosec >= 0) set_stamp_nanosec(sample, static_cast<std::uint32_t>(o.stamp_nanosec), 0);
+      if (!o.absurd.empty()) make_absurd(sample, o.absurd);
       if (!pub->publish(sample))
         say("publish-failed " + type + " " + std::to_string(k));
       else

@@ -34,7 +34,7 @@ for idl in sorted((root / "idl").glob("*.idl")):
         order.append(q)
 
 prims = {"double": "f.real()", "float": "static_cast<float>(f.real())", "boolean": "f.flag()",
-         "string": "f.text()", "uint8": "f.integer<uint8_t>()", "int32": "f.integer<int32_t>()",
+         "string": "f.text()", "uint8": "f.code()", "int32": "f.integer<int32_t>()",
          "uint32": "f.integer<uint32_t>()", "int64": "f.integer<int64_t>()", "uint64": "f.integer<uint64_t>()"}
 
 def qualify(t, ctx_ns):
@@ -57,6 +57,9 @@ out += ['', 'namespace curvetrack::test {', '',
         '  double real() { return static_cast<double>(next() % 2000001) / 1000.0 - 1000.0; }',
         '  bool flag() { return next() % 2 == 1; }',
         '  template <class T> T integer() { return static_cast<T>(next() % 200 + 1); }',
+        '  // uint8 fields are codes (status, kind, level, gusts): 0 and 1 are defined for each, so the',
+        '  // samples pass dds/sample_rules.hpp.',
+        '  uint8_t code() { return static_cast<uint8_t>(next() % 2); }',
         '  std::string text() { return "s" + std::to_string(next() % 100000); }',
         '  size_t length() { return 1 + next() % 3; }',
         ' private:',

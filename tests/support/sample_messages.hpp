@@ -38,6 +38,9 @@ class SampleFiller {
   double real() { return static_cast<double>(next() % 2000001) / 1000.0 - 1000.0; }
   bool flag() { return next() % 2 == 1; }
   template <class T> T integer() { return static_cast<T>(next() % 200 + 1); }
+  // uint8 fields are codes (status, kind, level, gusts): 0 and 1 are defined for each, so the
+  // samples pass dds/sample_rules.hpp.
+  uint8_t code() { return static_cast<uint8_t>(next() % 2); }
   std::string text() { return "s" + std::to_string(next() % 100000); }
   size_t length() { return 1 + next() % 3; }
  private:
@@ -108,7 +111,7 @@ inline void fill(curvetrack_msgs::msg::Diagnostics& m, SampleFiller& f)
   fill(m.header(), f);
   m.service(f.text());
   m.node(f.text());
-  m.level(f.integer<uint8_t>());
+  m.level(f.code());
   m.message(f.text());
   m.heartbeat(f.integer<uint64_t>());
   m.counters().resize(f.length());
@@ -121,7 +124,7 @@ inline void fill(curvetrack_msgs::msg::EpisodeStart& m, SampleFiller& f)
   fill(m.header(), f);
   m.vehicle(f.text());
   m.episode(f.integer<uint32_t>());
-  m.kind(f.integer<uint8_t>());
+  m.kind(f.code());
   m.path_id(f.integer<uint32_t>());
   m.s0(f.real());
   m.x(f.real());
@@ -269,7 +272,7 @@ inline void fill(curvetrack_msgs::msg::SimCommand& m, SampleFiller& f)
 {
   (void)f;
   fill(m.header(), f);
-  m.kind(f.integer<uint8_t>());
+  m.kind(f.code());
   m.vehicle(f.text());
   m.episode(f.integer<uint32_t>());
   m.x(f.real());
@@ -283,7 +286,7 @@ inline void fill(curvetrack_msgs::msg::SimCommand& m, SampleFiller& f)
   m.psi_e(f.real());
   m.wind_x(f.real());
   m.wind_y(f.real());
-  m.gusts(f.integer<uint8_t>());
+  m.gusts(f.code());
   m.seed(f.integer<uint32_t>());
 }
 
@@ -355,7 +358,7 @@ inline void fill(curvetrack_msgs::msg::VehicleState& m, SampleFiller& f)
   m.course(f.real());
   m.ground_speed(f.real());
   for (auto& e : m.covariance()) e = f.real();
-  m.status(f.integer<uint8_t>());
+  m.status(f.code());
 }
 
 template <class Msg>

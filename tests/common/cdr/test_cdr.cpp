@@ -144,6 +144,29 @@ TEST(Cdr, IdlErrorsNameTheLine)
   EXPECT_EQ(line_of("module a {\nstruct B {\n  long x\n};\n};"), 4);
   EXPECT_EQ(line_of("struct B { double d[0]; };"), 1);
   EXPECT_EQ(line_of("module a { struct B { long x; };"), 1);
+  EXPECT_EQ(line_of("module a {\nconst uint8 K = ;\n};"), 2);
+  EXPECT_EQ(line_of("module a {\nstruct B { long x; };\nconst B K = 1;\n};"), 3);
+  EXPECT_EQ(line_of("module a {\nconst uint8 K = 1;\nconst uint8 K = 2;\n};"), 3);
+}
+
+TEST(Cdr, ConstantsAreKeptAndDoNotChangeTheLayout)
+{
+  // rosidl's convention: a message's constants in module <Message>_Constants.
+  const IdlSchema s = IdlSchema::parse(
+      "module m { module T_Constants { const uint8 A = 3; const int32 B = -7; const double C = 1.5;\n"
+      "const string D = \"x\"; const boolean E = TRUE; }; @final struct T { uint8 code; }; };");
+  EXPECT_EQ(s.constants().at("m::T_Constants::A"), "3");
+  EXPECT_EQ(s.constants().at("m::T_Constants::B"), "-7");
+  EXPECT_EQ(s.constants().at("m::T_Constants::C"), "1.5");
+  EXPECT_EQ(s.constants().at("m::T_Constants::D"), "\"x\"");
+  EXPECT_EQ(s.constants().at("m::T_Constants::E"), "TRUE");
+  const std::vector<std::uint8_t> bytes = {0, 1, 0, 0, 2};
+  EXPECT_EQ(to_yaml(decode(s, "m::T", bytes.data(), bytes.size())), "code: 2\n");
+  // The contract's own constants, as embedded for recordings.
+  const IdlSchema state = IdlSchema::parse(curvetrack_msgs::self_contained_idl("curvetrack_msgs::msg::VehicleState"));
+  EXPECT_EQ(state.constants().at("curvetrack_msgs::msg::VehicleState_Constants::STATUS_FAILED"), "3");
+  EXPECT_EQ(std::to_string(curvetrack_msgs::msg::VehicleState_Constants::STATUS_FAILED), "3")
+      << "fastddsgen generated the same constant";
 }
 
 TEST(Cdr, YamlAndCsvPrintFieldsByName)

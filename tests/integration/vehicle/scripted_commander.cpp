@@ -228,7 +228,7 @@ class Commander {
       unknown.vehicle("/nobody");
       unknown.episode(9);
       msg::SimCommand off_map = base(0);
-      off_map.x(1e9);
+      off_map.x(1e6);  // off the map, and within the plausible coordinates of dds/sample_rules.hpp
       off_map.episode(9);
       msg::SimCommand frenet = base(1);
       frenet.episode(9);

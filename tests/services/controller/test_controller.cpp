@@ -81,7 +81,7 @@ msg::EpisodeStart episode(std::uint32_t id, double t, double s0, std::uint32_t p
   time::to_idl(ns(t), e.header().stamp());
   e.vehicle("/uav1");
   e.episode(id);
-  e.kind(1);
+  e.kind(msg::EpisodeStart_Constants::KIND_RESET_FRENET);
   e.path_id(path_id);
   e.s0(s0);
   return e;
@@ -221,7 +221,7 @@ TEST(OnboardController, InitializingStatesGetTheSafeCommandAndDoNotAnchorTheVtp)
   ASSERT_EQ(c.set_path(path_message()), "");
   // The estimator's first states, before a GNSS fix: zeros, status INITIALIZING.
   msg::VehicleState init = state(0.0, 0.0, 0.0, 0.0);
-  init.status(2);
+  init.status(msg::VehicleState_Constants::STATUS_INITIALIZING);
   auto out = c.on_state(init);
   ASSERT_TRUE(out.has_value());
   EXPECT_TRUE(out->command.safe_mode());

@@ -45,7 +45,7 @@ TEST(SimMessages, SensorStampsRoundToTheNanosecond)
 TEST(SimMessages, SimCommandFieldsMapOneToOne)
 {
   curvetrack_msgs::msg::SimCommand m;
-  m.kind(1);
+  m.kind(curvetrack_msgs::msg::SimCommand_Constants::KIND_RESET_FRENET);
   m.vehicle("/uav2");
   m.episode(9);
   m.s0(12.0);

@@ -3,10 +3,13 @@
 # commands and IRL samples with the episode. QoS: latched (reliable, transient_local, keep_last 1).
 # Field for field idl/EpisodeStart.idl (tests/idl/ros2_interfaces.py checks it).
 
+uint8 KIND_RESET_POSE=0
+uint8 KIND_RESET_FRENET=1
+
 std_msgs/Header header  # stamp = sim time at which the reset pose holds (t0)
 string vehicle          # vehicle namespace, e.g. "/uav1"
 uint32 episode          # id from the SimCommand that asked for the reset
-uint8 kind              # the SimCommand kind applied: 0 RESET_POSE, 1 RESET_FRENET
+uint8 kind              # KIND_*: the SimCommand kind applied
 uint32 path_id          # path the Frenet reset refers to (0 for a pose reset)
 float64 s0              # VTP arc length at t0 [m]
 float64 x               # reset pose east [m]

@@ -1,0 +1,312 @@
+#include "dds/sample_rules.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace curvetrack::dds {
+
+namespace msg = curvetrack_msgs::msg;
+namespace lim = sample_limits;
+
+namespace {
+
+std::string number_text(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Applies rules in order and keeps the first that is broken.
+class Rules {
+ public:
+  // |v| <= limit. NaN and inf pass: they are the services' check (each checks the fields it
+  // uses and counts them its own way, e.g. rejected_policies "non-finite weight").
+  Rules& within(const std::string& field, double v, double limit, const char* unit = "")
+  {
+    if (problem_ || !std::isfinite(v)) return *this;
+    if (std::fabs(v) > limit)
+      fail(field, number_text(v) + " is beyond +-" + number_text(limit) + (*unit ? std::string(" ") + unit : ""));
+    return *this;
+  }
+  Rules& coordinate(const std::string& field, double v) { return within(field, v, lim::kCoordinate, "m"); }
+  Rules& speed(const std::string& field, double v) { return within(field, v, lim::kSpeed, "m/s"); }
+  Rules& angle(const std::string& field, double v) { return within(field, v, lim::kAngle, "rad"); }
+  Rules& rate(const std::string& field, double v) { return within(field, v, lim::kRate, "rad/s"); }
+  Rules& magnitude(const std::string& field, double v) { return within(field, v, lim::kMagnitude); }
+
+  // A code of the IDL: 0..highest (the *_Constants of its type).
+  Rules& code(const std::string& field, unsigned v, unsigned highest)
+  {
+    if (!problem_ && v > highest)
+      fail(field, "code " + std::to_string(v) + " is not defined (0.." + std::to_string(highest) + ")");
+    return *this;
+  }
+  Rules& size(const std::string& field, std::size_t n, std::size_t limit)
+  {
+    if (!problem_ && n > limit)
+      fail(field, std::to_string(n) + " elements, more than the " + std::to_string(limit) + " allowed");
+    return *this;
+  }
+  Rules& text(const std::string& field, const std::string& s)
+  {
+    if (!problem_ && s.size() > lim::kStringLength)
+      fail(field,
+           std::to_string(s.size()) + " bytes, more than the " + std::to_string(lim::kStringLength) + " allowed");
+    return *this;
+  }
+  Rules& header(const msg::Header& h) { return text("header.frame_id", h.frame_id()); }
+
+  template <class Seq, class Check>
+  Rules& each(const std::string& field, const Seq& seq, Check&& check)
+  {
+    for (std::size_t i = 0; i < seq.size() && !problem_; ++i) check(field + "[" + std::to_string(i) + "]", seq[i]);
+    return *this;
+  }
+
+  std::optional<SampleProblem> result() const { return problem_; }
+
+ private:
+  void fail(const std::string& field, std::string why) { problem_ = SampleProblem{field, std::move(why)}; }
+  std::optional<SampleProblem> problem_;
+};
+
+void box(Rules& r, const std::string& field, const msg::InputBox& b)
+{
+  r.speed(field + ".v_min", b.v_min()).speed(field + ".v_max", b.v_max()).rate(field + ".w_max", b.w_max());
+}
+
+}  // namespace
+
+std::optional<SampleProblem> sample_problem(const msg::Airspeed& m)
+{
+  Rules r;
+  r.header(m.header()).speed("airspeed", m.airspeed()).speed("airspeed_std", m.airspeed_std());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Clock&) { return std::nullopt; }
+
+std::optional<SampleProblem> sample_problem(const msg::ControlCommand& m)
+{
+  Rules r;
+  r.header(m.header()).speed("u_v", m.u_v()).rate("u_w", m.u_w()).text("controller", m.controller());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Diagnostics& m)
+{
+  Rules r;
+  r.header(m.header())
+      .text("service", m.service())
+      .text("node", m.node())
+      .code("level", m.level(), msg::Diagnostics_Constants::LEVEL_STALE)
+      .text("message", m.message())
+      .size("counters", m.counters().size(), lim::kCounters)
+      .each("counters", m.counters(),
+            [&](const std::string& f, const msg::Counter& c) { r.text(f + ".name", c.name()); });
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::EpisodeStart& m)
+{
+  Rules r;
+  r.header(m.header())
+      .text("vehicle", m.vehicle())
+      .code("kind", m.kind(), msg::EpisodeStart_Constants::KIND_RESET_FRENET)
+      .coordinate("s0", m.s0())
+      .coordinate("x", m.x())
+      .coordinate("y", m.y())
+      .angle("psi", m.psi())
+      .coordinate("x_e", m.x_e())
+      .coordinate("y_e", m.y_e())
+      .angle("psi_e", m.psi_e());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Gnss& m)
+{
+  Rules r;
+  r.header(m.header());
+  if (!m.fix()) return r.result();  // without a fix the other fields mean nothing and are not used
+  r.coordinate("x", m.x())
+      .coordinate("y", m.y())
+      .coordinate("z", m.z())
+      .speed("vx", m.vx())
+      .speed("vy", m.vy())
+      .speed("vz", m.vz())
+      .coordinate("position_std", m.position_std())
+      .speed("velocity_std", m.velocity_std());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Imu& m)
+{
+  Rules r;
+  r.header(m.header())
+      .angle("heading", m.heading())
+      .angle("roll", m.roll())
+      .angle("pitch", m.pitch())
+      .rate("yaw_rate", m.yaw_rate())
+      .angle("heading_std", m.heading_std())
+      .rate("yaw_rate_std", m.yaw_rate_std());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::IrlSample& m)
+{
+  Rules r;
+  r.header(m.header());
+  for (const auto& [name, e] : {std::make_pair("e_start", &m.e_start()), std::make_pair("e_end", &m.e_end())})
+    r.coordinate(std::string(name) + "[0]", (*e)[0])
+        .coordinate(std::string(name) + "[1]", (*e)[1])
+        .angle(std::string(name) + "[2]", (*e)[2]);
+  r.magnitude("rho", m.rho()).magnitude("interval", m.interval());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::LearnerStatus& m)
+{
+  Rules r;
+  r.header(m.header())
+      .text("phase", m.phase())
+      .magnitude("delta_w", m.delta_w())
+      .magnitude("condition_number", m.condition_number())
+      .magnitude("eta", m.eta());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::MissionRequest& m)
+{
+  Rules r;
+  r.header(m.header()).text("frame", m.frame()).speed("v_d", m.v_d());
+  box(r, "box", m.box());
+  r.size("waypoints", m.waypoints().size(), lim::kPathPoints)
+      .each("waypoints", m.waypoints(), [&](const std::string& f, const msg::Point2& p) {
+        r.coordinate(f + ".x", p.x()).coordinate(f + ".y", p.y());
+      });
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Path& m)
+{
+  Rules r;
+  r.header(m.header())
+      .speed("v_d", m.v_d())
+      .coordinate("length", m.length())
+      .angle("origin_lat", m.origin_lat())
+      .angle("origin_lon", m.origin_lon());
+  box(r, "box", m.box());
+  r.size("control_points", m.control_points().size(), lim::kPathPoints)
+      .size("samples", m.samples().size(), lim::kPathSamples)
+      .each("control_points", m.control_points(),
+            [&](const std::string& f, const msg::Point2& p) {
+              r.coordinate(f + ".x", p.x()).coordinate(f + ".y", p.y());
+            })
+      .each("samples", m.samples(), [&](const std::string& f, const msg::PathSample& s) {
+        r.coordinate(f + ".s", s.s())
+            .coordinate(f + ".x", s.x())
+            .coordinate(f + ".y", s.y())
+            .angle(f + ".psi", s.psi())
+            .within(f + ".kappa", s.kappa(), lim::kCurvature, "1/m");
+      });
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::Policy& m)
+{
+  Rules r;
+  r.header(m.header())
+      .text("basis", m.basis())
+      .size("basis_params", m.basis_params().size(), lim::kPolicySize)
+      .size("weights", m.weights().size(), lim::kPolicySize)
+      .each("basis_params", m.basis_params(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .each("weights", m.weights(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .each("q", m.q(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .each("r", m.r(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .magnitude("residual", m.residual());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::SimCommand& m)
+{
+  Rules r;
+  r.header(m.header())
+      .code("kind", m.kind(), msg::SimCommand_Constants::KIND_SET_WIND)
+      .text("vehicle", m.vehicle())
+      .coordinate("x", m.x())
+      .coordinate("y", m.y())
+      .angle("psi", m.psi())
+      .speed("airspeed", m.airspeed())
+      .coordinate("s0", m.s0())
+      .coordinate("x_e", m.x_e())
+      .coordinate("y_e", m.y_e())
+      .angle("psi_e", m.psi_e())
+      .speed("wind_x", m.wind_x())
+      .speed("wind_y", m.wind_y())
+      .code("gusts", m.gusts(), msg::SimCommand_Constants::GUSTS_MODERATE);
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::SimTruth& m)
+{
+  Rules r;
+  r.header(m.header())
+      .coordinate("x", m.x())
+      .coordinate("y", m.y())
+      .coordinate("z", m.z())
+      .angle("psi", m.psi())
+      .angle("roll", m.roll())
+      .angle("pitch", m.pitch())
+      .speed("airspeed", m.airspeed())
+      .speed("vx", m.vx())
+      .speed("vy", m.vy())
+      .rate("yaw_rate", m.yaw_rate())
+      .speed("wind_x", m.wind_x())
+      .speed("wind_y", m.wind_y())
+      .speed("wind_z", m.wind_z())
+      .speed("u_v", m.u_v())
+      .rate("u_w", m.u_w())
+      .coordinate("altitude_command", m.altitude_command());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::TrackingStatus& m)
+{
+  Rules r;
+  r.header(m.header())
+      .coordinate("x_e", m.x_e())
+      .coordinate("y_e", m.y_e())
+      .angle("psi_e", m.psi_e())
+      .coordinate("s", m.s())
+      .coordinate("x_d", m.x_d())
+      .coordinate("y_d", m.y_d())
+      .angle("psi_d", m.psi_d())
+      .within("kappa_d", m.kappa_d(), lim::kCurvature, "1/m")
+      .speed("u_bar_v", m.u_bar_v())
+      .rate("u_bar_w", m.u_bar_w())
+      .speed("u_tilde_v", m.u_tilde_v())
+      .rate("u_tilde_w", m.u_tilde_w())
+      .magnitude("cost_rate", m.cost_rate());
+  return r.result();
+}
+
+std::optional<SampleProblem> sample_problem(const msg::VehicleState& m)
+{
+  Rules r;
+  r.header(m.header())
+      .coordinate("x", m.x())
+      .coordinate("y", m.y())
+      .angle("psi", m.psi())
+      .speed("v", m.v())
+      .rate("psi_rate", m.psi_rate())
+      .speed("wind_x", m.wind_x())
+      .speed("wind_y", m.wind_y())
+      .angle("course", m.course())
+      .speed("ground_speed", m.ground_speed())
+      .each("covariance", m.covariance(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .code("status", m.status(), msg::VehicleState_Constants::STATUS_FAILED);
+  return r.result();
+}
+
+}  // namespace curvetrack::dds
