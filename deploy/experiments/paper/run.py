@@ -254,6 +254,18 @@ def training_launch(out, mode):
     }
 
 
+def hil_loop(controller_file, controller_parameters):
+    """The planner (HIL mission and vehicle), the estimator and the controller of a 6-DOF flight."""
+    return [
+        {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
+         "params_files": [params("planner_hil.yaml"), VEHICLE_FILE]},
+        {"name": "estimator", "executable": "curvetrack-estimator", "namespace": NS,
+         "params_files": [params("estimator.yaml")]},
+        {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
+         "params_files": [controller_file], "parameters": controller_parameters},
+    ]
+
+
 def flight_launch(out, kind, policy, pose, duration):
     sim = {"wind.steady": HIL["wind_steady"], "wind.gusts": HIL["gusts"], "seed": HIL["seed"],
            "initial_poses": pose, "duration": duration, "wait_for_recorder": "recorder",
@@ -264,12 +276,7 @@ def flight_launch(out, kind, policy, pose, duration):
     return {
         "grace_period": 10.0,
         "services": [
-            {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
-             "params_files": [params("planner_hil.yaml"), VEHICLE_FILE]},
-            {"name": "estimator", "executable": "curvetrack-estimator", "namespace": NS,
-             "params_files": [params("estimator.yaml")]},
-            {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
-             "params_files": [params("controller.yaml")], "parameters": controller},
+            *hil_loop(params("controller.yaml"), controller),
             recorder_service(os.path.join(out, "%s.mcap" % kind), namespaces=[NS],
                              deny=[NS + "/sensors/*", NS + "/learning/samples"]),
             # Started last, after discovery has matched the others: its lockstep start waits for the
@@ -286,12 +293,7 @@ def flight_learning_launch(out, mode):
     return {
         "grace_period": 10.0,
         "services": [
-            {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
-             "params_files": [params("planner_hil.yaml"), VEHICLE_FILE]},
-            {"name": "estimator", "executable": "curvetrack-estimator", "namespace": NS,
-             "params_files": [params("estimator.yaml")]},
-            {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
-             "params_files": [params("controller_flight.yaml")], "parameters": dict(FLIGHT_CONTROLLER)},
+            *hil_loop(params("controller_flight.yaml"), dict(FLIGHT_CONTROLLER)),
             {"name": "learner", "executable": "curvetrack-learner", "params_files": [params("learner_flight.yaml")],
              "parameters": dict({"output_policy": os.path.join(out, "flight_policy.yaml"),
                                  "checkpoint_file": os.path.join(out, "flight_checkpoint.yaml")},
