@@ -37,7 +37,8 @@ done
 log() { [ "$quiet" = 1 ] || echo "[bootstrap] $*"; }
 
 # Debian 12 packages: build tools, Fast DDS 2.9.1 and its code generator, the libraries, the test
-# frameworks, and what the launcher, the report, the sweep's figures and the MCAP reader check use.
+# frameworks, and what the launcher, the report, the sweep's figures and the MCAP reader check use;
+# Cyclone DDS for the other-vendor interop test.
 packages=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -45,6 +46,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-yaml python3-matplotlib
   iproute2 nftables procps
+  cyclonedds-dev cyclonedds-tools
 )
 [ "$style_tools" = 1 ] && packages+=(clang-format clang-tidy git)
 # Node.js runs the independent MCAP reader (@mcap/core) in the tests; keep a newer one if present.

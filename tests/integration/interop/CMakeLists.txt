@@ -19,9 +19,22 @@ set_source_files_properties(${foreign_sources} PROPERTIES COMPILE_OPTIONS -w)
 target_link_libraries(curvetrack-foreign-participant PRIVATE fastrtps fastcdr)
 
 curvetrack_add_gtest(test_integration_interop
-  SOURCES test_hostile_samples.cpp test_foreign_participants.cpp
+  SOURCES test_hostile_samples.cpp test_foreign_participants.cpp test_cyclone.cpp
   DEPS curvetrack_test_process
   LABELS integration
   TIMEOUT 240)
 add_dependencies(test_integration_interop curvetrack-dds-probe curvetrack-controller curvetrack-planner curvetrack-topic
                  curvetrack-foreign-participant)
+
+# Cyclone DDS (Debian cyclonedds-dev, cyclonedds-tools; bootstrap installs them): a C participant
+# of another vendor that uses our topics under the ROS 2 type names (test_cyclone.cpp).
+find_package(CycloneDDS CONFIG QUIET)
+if(CycloneDDS_FOUND)
+  enable_language(C)
+  idlc_generate(TARGET curvetrack_cyclone_types FILES ${CMAKE_CURRENT_SOURCE_DIR}/CycloneTypes.idl)
+  add_executable(curvetrack-cyclone-peer cyclone_peer.c)
+  target_link_libraries(curvetrack-cyclone-peer PRIVATE curvetrack_cyclone_types CycloneDDS::ddsc)
+  add_dependencies(test_integration_interop curvetrack-cyclone-peer)
+else()
+  message(STATUS "Cyclone DDS not found: the Cyclone interop test skips (deploy/bootstrap.sh installs it)")
+endif()
