@@ -173,7 +173,7 @@ std::string usage()
          "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
          "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... "
          "[--basis NAME]]\n"
-         "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT]\n"
+         "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--cost-q Q1,Q2,Q3] [--cost-r R1,R2]\n"
          "  curvetrack-offline fly --path FILE [--controller KIND] [--policy FILE] [--sim-params FILE] [--sim-set "
          "'k:=v;...']\n"
          "        [--controller-params FILE] [--controller-set 'k:=v;...']\n"
@@ -249,7 +249,9 @@ std::string command_help(const std::string& command)
                "  --path FILE              path file (docs/formats.md)\n") +
            kControllerOptions +
            "  --starts N               number of random starts (default 200)\n"
-           "  --seed S                 seed of the starts (default 1)\n";
+           "  --seed S                 seed of the starts (default 1)\n"
+           "  --cost-q Q1,Q2,Q3        J with this diagonal Q instead of the controller's own cost (irl: its\n"
+           "  --cost-r R1,R2           policy's; baselines: Table 1), to compare policies of different costs\n";
   if (command == "fly")
     return "usage: curvetrack-offline fly --path FILE [options]\n\n"
            "One flight of the services' loop (the sim's, estimator's and controller's logic classes) in one\n"
@@ -322,6 +324,20 @@ int run_evaluate(const Options& o, std::ostream& out)
   ts.dt = o.number("dt", 0.02);
   if (!(ts.dt > 0.0) || ts.dt > 1.0) throw UsageError("--dt: expected 0 < dt <= 1");
   ts.cost = c.cost;
+  // J measured with another cost than the controller's own (two policies learnt for different
+  // costs compared on one yardstick); the controller still flies its own.
+  std::string cost_source = c.controller->kind() == "irl" ? "the policy's own" : "Table 1";
+  if (o.has("cost-q")) {
+    const std::vector<double> q = o.numbers("cost-q", 3);
+    ts.cost.Q = Eigen::Vector3d(q[0], q[1], q[2]).asDiagonal();
+    cost_source = "--cost-q/--cost-r";
+  }
+  if (o.has("cost-r")) {
+    const std::vector<double> r = o.numbers("cost-r", 2);
+    ts.cost.r = Eigen::Vector2d(r[0], r[1]);
+    cost_source = "--cost-q/--cost-r";
+  }
+  if (const std::string why = ts.cost.validation_error(); !why.empty()) throw UsageError("--cost-q/--cost-r: " + why);
   const learning::EpisodeRunner runner(pf.path);
   const learning::TrackingSummary s = learning::evaluate_tracking(runner, *c.controller, learning::random_starts(pf.path, ts), ts);
   const learning::StartOutcome& worst = s.outcomes[s.worst_index];
@@ -335,6 +351,8 @@ int run_evaluate(const Options& o, std::ostream& out)
       << ts.y_tolerance << " m from some t <= " << ts.converge_within << " s until " << ts.converge_within + ts.hold
       << " s)\n"
       << "bounded: " << s.fraction_bounded << " (max(|x_e|, |y_e|) <= " << ts.bounded_radius << " m throughout)\n"
+      << "cost of J: " << cost_source << " (Q diag " << ts.cost.Q(0, 0) << ", " << ts.cost.Q(1, 1) << ", "
+      << ts.cost.Q(2, 2) << ", R diag " << ts.cost.r(0) << ", " << ts.cost.r(1) << ")\n"
       << "mean J: " << s.mean_cost << "  worst J: " << worst.cost << " (start " << s.worst_index
       << ": e0 = " << join(worst.start.e0) << ", s0 = " << worst.start.s0 << ")\n"
       << "mean time to converge: " << s.mean_converge_time << " s  commands outside box: " << s.outside_box << "\n";
@@ -411,7 +429,8 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
       return run_episode(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "e0", "s0", "vd", "box", "dt", "duration", "out"}), out);
     if (command == "train") return run_train(Options(rest, {"config", "out"}), out);
     if (command == "evaluate")
-      return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt"}), out);
+      return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt",
+                                         "cost-q", "cost-r"}), out);
     if (command == "fly") {
       std::vector<std::string> keys;
       for (const char* const* k = kFlyOptions; *k; ++k) keys.emplace_back(*k);

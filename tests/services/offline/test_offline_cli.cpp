@@ -93,6 +93,8 @@ TEST(OfflineCli, BadArgumentsAndFilesExitWithCode2AndAClearMessage)
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--vd", "30", "--out", csv}, "v_d"},
       {{"evaluate", "--path", kTrainingPath, "--policy", "/nonexistent/policy.yaml"}, "cannot open"},
       {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "0"}, "--starts"},
+      {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--cost-q", "1,1"}, "--cost-q"},
+      {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--cost-r", "1,0"}, "--cost-q/--cost-r"},
       {{"train", "--config", "/nonexistent/train.yaml"}, "cannot open"},
       {{"train"}, "--config"},
       {{"fly", "--path", kHilPath, "--controller", "pid"}, "--controller"},
@@ -117,6 +119,33 @@ TEST(OfflineEvaluate, ReportsFractionMeanAndWorstCost)
   EXPECT_NE(r.out.find("converged: 1 (5/5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mean J:"), std::string::npos);
   EXPECT_NE(r.out.find("worst J:"), std::string::npos);
+}
+
+// --cost-q/--cost-r change the yardstick J is measured with, not the flight: the same starts converge
+// the same way, and a heavier state weight makes J larger.
+TEST(OfflineEvaluate, AnotherYardstickCostChangesJButNotTheFlight)
+{
+  const std::vector<std::string> base{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "5", "--seed", "3"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  };
+  const CliRun table1 = with({});
+  const CliRun heavier = with({"--cost-q", "10,10,10", "--cost-r", "1,1"});
+  ASSERT_EQ(table1.code, 0) << table1.err;
+  ASSERT_EQ(heavier.code, 0) << heavier.err;
+  EXPECT_NE(table1.out.find("cost of J: Table 1"), std::string::npos) << table1.out;
+  EXPECT_NE(heavier.out.find("cost of J: --cost-q/--cost-r (Q diag 10, 10, 10, R diag 1, 1)"), std::string::npos)
+      << heavier.out;
+  auto line = [](const std::string& out, const std::string& key) {
+    const auto at = out.find(key);
+    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+  };
+  EXPECT_EQ(line(table1.out, "converged:"), line(heavier.out, "converged:"));
+  EXPECT_EQ(line(table1.out, "mean time to converge:"), line(heavier.out, "mean time to converge:"));
+  auto mean_j = [&](const std::string& out) { return std::stod(line(out, "mean J:").substr(8)); };
+  EXPECT_GT(mean_j(heavier.out), mean_j(table1.out));
 }
 
 TEST(OfflineEvaluate, SaysWhichVdAndBoxItFliesAndWhereTheyCameFrom)
