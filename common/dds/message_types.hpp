@@ -30,15 +30,15 @@ namespace curvetrack::dds {
 template <class Msg>
 struct MessageTraits;
 
-#define CURVETRACK_DDS_MESSAGE(Type)                                                  \
-  template <>                                                                         \
-  struct MessageTraits<curvetrack_msgs::msg::Type> {                                  \
-    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                        \
+#define CURVETRACK_DDS_MESSAGE(Type)                                                   \
+  template <>                                                                          \
+  struct MessageTraits<curvetrack_msgs::msg::Type> {                                   \
+    using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                         \
     static constexpr const char* kTypeName = "curvetrack_msgs::msg::dds_::" #Type "_"; \
-    static constexpr const char* kIdlName = "curvetrack_msgs::msg::" #Type;           \
-    static constexpr const char* kRosName = "curvetrack_msgs/msg/" #Type;             \
-    static constexpr const char* kName = #Type;                                       \
-    static constexpr const char* kIdlFile = #Type ".idl";                             \
+    static constexpr const char* kIdlName = "curvetrack_msgs::msg::" #Type;            \
+    static constexpr const char* kRosName = "curvetrack_msgs/msg/" #Type;              \
+    static constexpr const char* kName = #Type;                                        \
+    static constexpr const char* kIdlFile = #Type ".idl";                              \
   };
 
 CURVETRACK_DDS_MESSAGE(Airspeed)

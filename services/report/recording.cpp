@@ -77,7 +77,8 @@ std::string channel_type(const mcap::StreamReader& reader, const mcap::Channel& 
 {
   const auto& schemas = reader.schemas();
   const auto schema = schemas.find(channel.schema_id);
-  if (schema != schemas.end() && !schema->second.name.empty()) return curvetrack_msgs::idl_type_name(schema->second.name);
+  if (schema != schemas.end() && !schema->second.name.empty())
+    return curvetrack_msgs::idl_type_name(schema->second.name);
   const auto meta = channel.metadata.find(mcap::channel_metadata::kDdsType);
   return meta == channel.metadata.end() ? std::string() : curvetrack_msgs::idl_type_name(meta->second);
 }

@@ -25,7 +25,8 @@ config::CommandLine TopicFlags::command_line()
   cl.add_switch("--once", "echo: print one message, then exit", &once);
   cl.add_switch("--csv", "echo: one CSV line per message (a header line first)", &csv);
   cl.add_option("--count", "N", "echo: exit after N messages", &count);
-  cl.add_option("--type", "TYPE", "echo/hz: the topic's type, e.g. curvetrack_msgs/msg/Path (else learnt from its publishers)", &type);
+  cl.add_option("--type", "TYPE",
+                "echo/hz: the topic's type, e.g. curvetrack_msgs/msg/Path (else learnt from its publishers)", &type);
   cl.add_option("--timeout", "S", "echo/hz: exit 1 if no message arrives within S seconds (default: wait)", &timeout);
   cl.add_option("--spin-time", "S", "list: how long to listen to discovery; info: at most (default 3)", &spin_time);
   cl.add_option("--window", "N", "hz: periods in the sliding window (default 10000)", &window);

@@ -72,8 +72,7 @@ void BM_RecorderPipeline(benchmark::State& state)
   std::mutex mutex;
   std::condition_variable cv;
   dds::RawSubscription sub(rec_node, "/bench/state", dds::MessageTraits<VehicleState>::kTypeName,
-                           dds::QosPreset::reliable(1000),
-                           [&](const dds::RawMessage& m, const dds::MessageInfo& info) {
+                           dds::QosPreset::reliable(1000), [&](const dds::RawMessage& m, const dds::MessageInfo& info) {
                              file.write(ch, m.bytes.data(), m.bytes.size(), info.reception_timestamp_ns,
                                         info.source_timestamp_ns);
                              cv.notify_all();

@@ -46,9 +46,7 @@ std::unique_ptr<ChildProcess> start(const std::string& tool, std::vector<std::st
 std::vector<std::string> all_type_names()
 {
   std::vector<std::string> out;
-  dds::for_each_message_type([&](auto tag) {
-    out.push_back(dds::MessageTraits<typename decltype(tag)::type>::kName);
-  });
+  dds::for_each_message_type([&](auto tag) { out.push_back(dds::MessageTraits<typename decltype(tag)::type>::kName); });
   return out;
 }
 
@@ -369,8 +367,7 @@ TEST_F(Tools, ListAndInfoShowDiscoveredEndpoints)
   ASSERT_TRUE(probe->wait_for_output("done", 20s)) << probe->describe();
   auto list = start("curvetrack-topic", {"list", "--spin-time", "6"});
   ASSERT_EQ(list->wait_for_exit(20s), std::optional<int>(0)) << list->describe();
-  EXPECT_NE(list->output().find("/lst/Path [curvetrack_msgs/msg/Path] 1 publisher, 0 subscribers\n"),
-            std::string::npos)
+  EXPECT_NE(list->output().find("/lst/Path [curvetrack_msgs/msg/Path] 1 publisher, 0 subscribers\n"), std::string::npos)
       << list->describe();
   auto info = start("curvetrack-topic", {"info", "/lst/Path"});
   ASSERT_EQ(info->wait_for_exit(20s), std::optional<int>(0)) << info->describe();

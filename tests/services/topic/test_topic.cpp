@@ -113,7 +113,8 @@ TEST(TopicCommand, ParsesVerbsTopicsAndRefusesBadInput)
   EXPECT_EQ(command({"hz", "/clock", "--window", "50"}).window, 50u);
   EXPECT_EQ(command({"echo", "/a", "--timeout", "2.5"}).timeout, 2.5);
   // --type in any spelling; endpoints match by rmw's DDS name.
-  for (const char* type : {"curvetrack_msgs/msg/Path", "curvetrack_msgs::msg::Path", "curvetrack_msgs::msg::dds_::Path_"})
+  for (const char* type :
+       {"curvetrack_msgs/msg/Path", "curvetrack_msgs::msg::Path", "curvetrack_msgs::msg::dds_::Path_"})
     EXPECT_EQ(command({"echo", "/a", "--type", type}).type_name, "curvetrack_msgs::msg::dds_::Path_") << type;
   EXPECT_EQ(command({"echo", "/a", "--type", "Greeting"}).type_name, "Greeting") << "a foreign type as given";
   EXPECT_THROW(command({"frob"}), InputError);
