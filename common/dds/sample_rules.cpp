@@ -57,10 +57,20 @@ class Rules {
   }
   Rules& header(const msg::Header& h) { return text("header.frame_id", h.frame_id()); }
 
+  // check(rules, element) for each element, with field names relative to the element ("" for a
+  // number, "x" for a member); the element's index goes into the name only if a rule breaks, so a
+  // passing sequence costs no string building.
   template <class Seq, class Check>
   Rules& each(const std::string& field, const Seq& seq, Check&& check)
   {
-    for (std::size_t i = 0; i < seq.size() && !problem_; ++i) check(field + "[" + std::to_string(i) + "]", seq[i]);
+    for (std::size_t i = 0; i < seq.size() && !problem_; ++i) {
+      Rules element;
+      check(element, seq[i]);
+      if (element.problem_) {
+        const std::string& member = element.problem_->field;
+        fail(field + "[" + std::to_string(i) + "]" + (member.empty() ? "" : "." + member), element.problem_->why);
+      }
+    }
     return *this;
   }
 
@@ -103,8 +113,7 @@ std::optional<SampleProblem> sample_problem(const msg::Diagnostics& m)
       .code("level", m.level(), msg::Diagnostics_Constants::LEVEL_STALE)
       .text("message", m.message())
       .size("counters", m.counters().size(), lim::kCounters)
-      .each("counters", m.counters(),
-            [&](const std::string& f, const msg::Counter& c) { r.text(f + ".name", c.name()); });
+      .each("counters", m.counters(), [](Rules& e, const msg::Counter& c) { e.text("name", c.name()); });
   return r.result();
 }
 
@@ -182,9 +191,8 @@ std::optional<SampleProblem> sample_problem(const msg::MissionRequest& m)
   r.header(m.header()).text("frame", m.frame()).speed("v_d", m.v_d());
   box(r, "box", m.box());
   r.size("waypoints", m.waypoints().size(), lim::kPathPoints)
-      .each("waypoints", m.waypoints(), [&](const std::string& f, const msg::Point2& p) {
-        r.coordinate(f + ".x", p.x()).coordinate(f + ".y", p.y());
-      });
+      .each("waypoints", m.waypoints(),
+            [](Rules& e, const msg::Point2& p) { e.coordinate("x", p.x()).coordinate("y", p.y()); });
   return r.result();
 }
 
@@ -200,15 +208,13 @@ std::optional<SampleProblem> sample_problem(const msg::Path& m)
   r.size("control_points", m.control_points().size(), lim::kPathPoints)
       .size("samples", m.samples().size(), lim::kPathSamples)
       .each("control_points", m.control_points(),
-            [&](const std::string& f, const msg::Point2& p) {
-              r.coordinate(f + ".x", p.x()).coordinate(f + ".y", p.y());
-            })
-      .each("samples", m.samples(), [&](const std::string& f, const msg::PathSample& s) {
-        r.coordinate(f + ".s", s.s())
-            .coordinate(f + ".x", s.x())
-            .coordinate(f + ".y", s.y())
-            .angle(f + ".psi", s.psi())
-            .within(f + ".kappa", s.kappa(), lim::kCurvature, "1/m");
+            [](Rules& e, const msg::Point2& p) { e.coordinate("x", p.x()).coordinate("y", p.y()); })
+      .each("samples", m.samples(), [](Rules& e, const msg::PathSample& s) {
+        e.coordinate("s", s.s())
+            .coordinate("x", s.x())
+            .coordinate("y", s.y())
+            .angle("psi", s.psi())
+            .within("kappa", s.kappa(), lim::kCurvature, "1/m");
       });
   return r.result();
 }
@@ -220,10 +226,10 @@ std::optional<SampleProblem> sample_problem(const msg::Policy& m)
       .text("basis", m.basis())
       .size("basis_params", m.basis_params().size(), lim::kPolicySize)
       .size("weights", m.weights().size(), lim::kPolicySize)
-      .each("basis_params", m.basis_params(), [&](const std::string& f, double v) { r.magnitude(f, v); })
-      .each("weights", m.weights(), [&](const std::string& f, double v) { r.magnitude(f, v); })
-      .each("q", m.q(), [&](const std::string& f, double v) { r.magnitude(f, v); })
-      .each("r", m.r(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .each("basis_params", m.basis_params(), [](Rules& e, double v) { e.magnitude("", v); })
+      .each("weights", m.weights(), [](Rules& e, double v) { e.magnitude("", v); })
+      .each("q", m.q(), [](Rules& e, double v) { e.magnitude("", v); })
+      .each("r", m.r(), [](Rules& e, double v) { e.magnitude("", v); })
       .magnitude("residual", m.residual());
   return r.result();
 }
@@ -304,7 +310,7 @@ std::optional<SampleProblem> sample_problem(const msg::VehicleState& m)
       .speed("wind_y", m.wind_y())
       .angle("course", m.course())
       .speed("ground_speed", m.ground_speed())
-      .each("covariance", m.covariance(), [&](const std::string& f, double v) { r.magnitude(f, v); })
+      .each("covariance", m.covariance(), [](Rules& e, double v) { e.magnitude("", v); })
       .code("status", m.status(), msg::VehicleState_Constants::STATUS_FAILED);
   return r.result();
 }

@@ -1,0 +1,1 @@
+curvetrack_add_benchmark(bench_sample_rules SOURCES bench_sample_rules.cpp DEPS curvetrack_dds)
