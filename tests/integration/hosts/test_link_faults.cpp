@@ -1,4 +1,4 @@
-// Issue 12 point 3, first case: packet loss on the ground link during a realtime flight of the
+// Issue 12 point 3: packet loss on the ground link, and a 10 s cut, during realtime flights of the
 // split (deploy/launch/split_flight.yaml). nftables in the vehicle's namespace drops 20 % of the
 // packets in and out of the link while the vehicle flies; the onboard loop (estimator ->
 // controller -> sim, all on the vehicle) must not lose a control step: the vehicle's own recording
@@ -79,86 +79,174 @@ bool decode(const std::vector<std::uint8_t>& bytes, Msg& msg)
 
 std::int64_t ns_of(const builtin_interfaces::msg::Time& t) { return std::int64_t{t.sec()} * 1'000'000'000LL + t.nanosec(); }
 
+// The vehicle's recording: its states, and the commands computed for each.
+struct Onboard {
+  std::vector<std::int64_t> states;  // header stamps [ns], in recording order
+  std::map<std::int64_t, int> commands;  // state_stamp -> commands computed for it
+  std::size_t safe = 0, truth = 0;
+  std::size_t first = 0;    // states before the controller's first command
+  std::size_t without = 0;  // states after it (but the last) without a command
+  std::string which;        // those, for the failure message
+};
+
+Onboard read_onboard(const std::string& file)
+{
+  Onboard o;
+  curvetrack::mcap::IndexedReader reader(file);
+  reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
+    if (c.topic == "/uav1/state") {
+      curvetrack_msgs::msg::VehicleState s;
+      ASSERT_TRUE(decode(m.data, s));
+      o.states.push_back(ns_of(s.header().stamp()));
+    } else if (c.topic == "/uav1/control/command") {
+      curvetrack_msgs::msg::ControlCommand cmd;
+      ASSERT_TRUE(decode(m.data, cmd));
+      ++o.commands[ns_of(cmd.state_stamp())];
+      if (cmd.safe_mode()) ++o.safe;
+    } else if (c.topic == "/uav1/sim/truth") {
+      ++o.truth;
+    }
+  });
+  // In realtime the sim does not wait for the controller: until the controller has the mission
+  // (from the ground, found within an SPDP announcement period) its states get no command. From
+  // its first command on, every state must get one (the last may have been cut by the stop).
+  while (o.first < o.states.size() && !o.commands.count(o.states[o.first])) ++o.first;
+  for (std::size_t i = o.first; i + 1 < o.states.size(); ++i)
+    if (!o.commands.count(o.states[i])) {
+      ++o.without;
+      o.which += " " + std::to_string(i) + " (t " + std::to_string(o.states[i] * 1e-9) + ")";
+    }
+  return o;
+}
+
+// The ground recording: messages per topic, and the receive time of the first vehicle state
+// received at or after t_ns (the ground's own topics, e.g. the planner's diagnostics, do not count).
+struct Ground {
+  std::map<std::string, std::size_t> count;
+  std::uint64_t first_state_after = 0;
+};
+
+Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
+{
+  Ground g;
+  curvetrack::mcap::IndexedReader reader(file);
+  reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
+    ++g.count[c.topic];
+    if (t_ns && c.topic == "/uav1/state" && m.log_time >= t_ns && (g.first_state_after == 0 || m.log_time < g.first_state_after))
+      g.first_state_after = m.log_time;
+  });
+  return g;
+}
+
+std::uint64_t wall_now_ns()
+{
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+std::unique_ptr<ChildProcess> realtime_split_flight(const std::string& dir, const std::string& duration, const std::string& ground,
+                                                    const std::string& vehicle)
+{
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{kRepo + "/deploy/launch/curvetrack-launch", kRepo + "/deploy/launch/split_flight.yaml",
+                               "mode:=realtime", "duration:=" + duration, "record:=" + dir + "/ground.mcap",
+                               "record_vehicle:=" + dir + "/onboard.mcap", "ground_ns:=" + ground, "vehicle_ns:=" + vehicle},
+      std::map<std::string, std::string>{{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
+}
+
+std::string missing_executable()
+{
+  for (const char* exe :
+       {"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim", "curvetrack-recorder"})
+    if (::access(bin(exe).c_str(), X_OK) != 0) return std::string(exe) + " is not built";
+  return "";
+}
+
 }  // namespace
 
 TEST(LinkFaults, TwentyPercentLossOnTheGroundLinkCostsTheOnboardLoopNoControlStep)
 {
   if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
-  for (const char* exe :
-       {"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim", "curvetrack-recorder"})
-    if (::access(bin(exe).c_str(), X_OK) != 0) GTEST_SKIP() << exe << " is not built";
+  if (const auto why = missing_executable(); !why.empty()) GTEST_SKIP() << why;
   const std::string dir = curvetrack::test::make_temp_dir("link-faults");
   const std::string id = std::to_string(getpid());
   const std::string ground = "ctlg" + id, vehicle = "ctlv" + id;
-  ChildProcess flight({kRepo + "/deploy/launch/curvetrack-launch", kRepo + "/deploy/launch/split_flight.yaml", "mode:=realtime",
-                       "duration:=20", "record:=" + dir + "/ground.mcap", "record_vehicle:=" + dir + "/onboard.mcap",
-                       "ground_ns:=" + ground, "vehicle_ns:=" + vehicle},
-                      {{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
-  ASSERT_TRUE(flight.wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight.describe();
+  auto flight = realtime_split_flight(dir, "20", ground, vehicle);
+  ASSERT_TRUE(flight->wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight->describe();
 
   // 20 % of the link's packets, both ways, dropped at the vehicle's end while it flies.
   std::ofstream(dir + "/loss.nft") << "table inet ctloss {\n"
                                       "  chain in { type filter hook input priority 0; iifname \"ct-link\" numgen random mod 100 < 20 counter drop; }\n"
                                       "  chain out { type filter hook output priority 0; oifname \"ct-link\" numgen random mod 100 < 20 counter drop; }\n"
                                       "}\n";
-  ASSERT_EQ(std::system(("ip netns exec " + vehicle + " nft -f " + dir + "/loss.nft").c_str()), 0) << flight.describe();
+  ASSERT_EQ(std::system(("ip netns exec " + vehicle + " nft -f " + dir + "/loss.nft").c_str()), 0) << flight->describe();
   // The drop counters, read until the launcher deletes the namespace at the end of the flight.
   long long dropped = 0;
-  for (auto deadline = std::chrono::steady_clock::now() + 120s; flight.running() && std::chrono::steady_clock::now() < deadline;) {
+  for (auto deadline = std::chrono::steady_clock::now() + 120s; flight->running() && std::chrono::steady_clock::now() < deadline;) {
     dropped = std::max(dropped, dropped_packets(vehicle));
     std::this_thread::sleep_for(200ms);
   }
   EXPECT_GT(dropped, 0) << "the rules dropped nothing: no fault was made";
-  const auto rc = flight.wait_for_exit(30s);
-  ASSERT_EQ(rc, std::optional<int>(0)) << flight.describe();
+  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
   EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
 
-  // The vehicle's recording: a command for every state (the last one may have been cut by the stop).
-  std::vector<std::int64_t> states;
-  std::map<std::int64_t, int> commands;  // state_stamp -> commands computed for it
-  std::size_t safe = 0, truth = 0;
-  curvetrack::mcap::IndexedReader onboard(dir + "/onboard.mcap");
-  onboard.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
-    if (c.topic == "/uav1/state") {
-      curvetrack_msgs::msg::VehicleState s;
-      ASSERT_TRUE(decode(m.data, s));
-      states.push_back(ns_of(s.header().stamp()));
-    } else if (c.topic == "/uav1/control/command") {
-      curvetrack_msgs::msg::ControlCommand cmd;
-      ASSERT_TRUE(decode(m.data, cmd));
-      ++commands[ns_of(cmd.state_stamp())];
-      if (cmd.safe_mode()) ++safe;
-    } else if (c.topic == "/uav1/sim/truth") {
-      ++truth;
-    }
-  });
-  ASSERT_GT(states.size(), 500u) << "the onboard recording holds too little of a 20 s flight at 50 Hz";
-  // In realtime the sim does not wait for the controller: until the controller has the mission
-  // (from the ground, found within an SPDP announcement period) its states get no command. From
-  // its first command on, every state must get one.
-  std::size_t first = 0;
-  while (first < states.size() && !commands.count(states[first])) ++first;
-  ASSERT_LT(first, states.size()) << "no state got a command";
-  std::size_t without = 0;
-  std::string which;
-  for (std::size_t i = first; i + 1 < states.size(); ++i)
-    if (!commands.count(states[i])) {
-      ++without;
-      which += " " + std::to_string(i) + " (t " + std::to_string(states[i] * 1e-9) + ")";
-    }
-  EXPECT_EQ(without, 0u) << "states without a command after the first command (state " << first << "), of "
-                         << states.size() << ":" << which;
-
+  const Onboard o = read_onboard(dir + "/onboard.mcap");
+  ASSERT_GT(o.states.size(), 500u) << "the onboard recording holds too little of a 20 s flight at 50 Hz";
+  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
+  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
+                           << o.states.size() << ":" << o.which;
   // The ground recording is a complete file; what it holds of the flight is a figure, not a pass mark.
-  std::map<std::string, std::size_t> ground_count;
-  curvetrack::mcap::IndexedReader ground_file(dir + "/ground.mcap");
-  ground_file.for_each_message(
-      [&](const curvetrack::mcap::Message&, const curvetrack::mcap::Channel& c) { ++ground_count[c.topic]; });
-  EXPECT_EQ(ground_count["/uav1/mission/path"], 1u);
-  std::cout << "[ figures ] 20 % loss on the link: at least " << dropped << " packets dropped; onboard: " << states.size()
-            << " states, the first " << first << " before the controller's first command, " << without
-            << " uncommanded after it, " << commands.size() << " commanded, " << safe << " safe-mode commands, " << truth
-            << " truth; ground recording: " << ground_count["/uav1/sim/truth"] << " truth, " << ground_count["/uav1/state"]
-            << " states, " << ground_count["/uav1/control/command"] << " commands\n";
+  const Ground g = read_ground(dir + "/ground.mcap");
+  EXPECT_EQ(g.count.count("/uav1/mission/path") ? g.count.at("/uav1/mission/path") : 0u, 1u);
+  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
+  std::cout << "[ figures ] 20 % loss on the link: at least " << dropped << " packets dropped; onboard: " << o.states.size()
+            << " states, the first " << o.first << " before the controller's first command, " << o.without
+            << " uncommanded after it, " << o.commands.size() << " commanded, " << o.safe << " safe-mode commands, " << o.truth
+            << " truth; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state") << " states, "
+            << n("/uav1/control/command") << " commands\n";
+  std::filesystem::remove_all(dir);
+}
+
+// A 10 s cut: the vehicle's end of the link goes down mid-flight and comes back. The onboard loop
+// goes on; the ground station gets data again once the link is back (the figure: how long after).
+TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatchesUp)
+{
+  if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_executable(); !why.empty()) GTEST_SKIP() << why;
+  const std::string dir = curvetrack::test::make_temp_dir("link-cut");
+  const std::string id = std::to_string(getpid());
+  const std::string ground = "ctcg" + id, vehicle = "ctcv" + id;
+  auto flight = realtime_split_flight(dir, "30", ground, vehicle);
+  ASSERT_TRUE(flight->wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight->describe();
+  // Down once the controller flies the mission (it comes from the ground: cut before, the vehicle
+  // gets no command until the link is back) and the ground records, for 10 s of wall time.
+  ASSERT_TRUE(flight->wait_for_output("path 1 (", 30s)) << flight->describe();
+  ASSERT_TRUE(flight->wait_for_output("[recorder@ground] received ", 30s)) << flight->describe();
+  ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link down").c_str()), 0) << flight->describe();
+  const std::uint64_t down_ns = wall_now_ns();
+  std::this_thread::sleep_for(10s);
+  ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link up").c_str()), 0) << flight->describe();
+  const std::uint64_t up_ns = wall_now_ns();
+  ASSERT_EQ(flight->wait_for_exit(120s), std::optional<int>(0)) << flight->describe();
+  EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
+
+  const Onboard o = read_onboard(dir + "/onboard.mcap");
+  ASSERT_GT(o.states.size(), 1000u) << "the onboard recording holds too little of a 30 s flight at 50 Hz";
+  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
+  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
+                           << o.states.size() << ":" << o.which;
+  const Ground g = read_ground(dir + "/ground.mcap", up_ns);
+  ASSERT_GT(g.first_state_after, 0u) << "the ground got no vehicle state after the link came back";
+  // During the cut nothing of the vehicle arrives (a sample received then would mean no cut was made).
+  const Ground during = read_ground(dir + "/ground.mcap", down_ns + 1'000'000'000ULL);
+  EXPECT_GE(during.first_state_after, up_ns) << "the ground got vehicle states during the cut";
+  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
+  EXPECT_EQ(n("/uav1/mission/path"), 1u);
+  std::cout << "[ figures ] 10 s cut: the ground's first vehicle state "
+            << static_cast<double>(g.first_state_after - up_ns) * 1e-9 << " s after the link came back; onboard: " << o.states.size()
+            << " states, the first " << o.first << " before the controller's first command, " << o.without
+            << " uncommanded after it, " << o.safe << " safe-mode commands; ground recording: " << n("/uav1/sim/truth")
+            << " truth, " << n("/uav1/state") << " states, " << n("/uav1/control/command") << " commands, "
+            << n("/uav1/sensors/imu") << " imu, " << n("/uav1/control/tracking") << " tracking\n";
   std::filesystem::remove_all(dir);
 }
