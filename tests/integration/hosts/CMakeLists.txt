@@ -36,3 +36,16 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvet
     add_dependencies(test_integration_link_faults ${dep})
   endif()
 endforeach()
+
+# The paper experiment (run.py --quick --no-flight-learning) on netns hosts against one host.
+curvetrack_add_gtest(test_integration_split_experiment
+  SOURCES test_split_experiment.cpp
+  DEPS curvetrack_test_process
+  LABELS integration slow
+  TIMEOUT 600)
+foreach(dep curvetrack-planner curvetrack-sim curvetrack-estimator curvetrack-controller curvetrack-learner
+            curvetrack-recorder curvetrack-report)
+  if(TARGET ${dep})
+    add_dependencies(test_integration_split_experiment ${dep})
+  endif()
+endforeach()
