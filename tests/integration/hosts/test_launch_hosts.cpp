@@ -75,8 +75,11 @@ TEST(LaunchHosts, BadHostEntriesAreRefusedWithFileKeyAndLineAndNothingStarts)
   const std::string ns_a = ns_name("bada"), ns_b = ns_name("badb");
   // Line 1: hosts:, then the entries, then the services (the first, 3 lines, would leave the marker).
   const std::string good_hosts = "  a: {netns: " + ns_a + "}\n  b: {netns: " + ns_b + "}\n  g: {ssh: pilot@ground}\n";
-  const std::string first = "  - name: first\n    executable: /bin/sh\n    args: [-c, 'touch " + marker + "; sleep 30']\n";
-  const std::string link = "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n";
+  const std::string first =
+      "  - name: first\n    executable: /bin/sh\n    args: [-c, 'touch " + marker + "; sleep 30']\n";
+  const std::string link =
+      "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, "
+      "10.231.0.2/24]}\n";
   struct Case {
     std::string yaml;
     std::string expect;
@@ -85,30 +88,42 @@ TEST(LaunchHosts, BadHostEntriesAreRefusedWithFileKeyAndLineAndNothingStarts)
       {"hosts:\n" + good_hosts + "services:\n" + first + "  - {name: x, executable: /bin/true, host: nowhere}\n",
        ":9: services[1].host: no such host 'nowhere' (hosts: local, a, b, g)"},
       {"hosts:\n  g: [pilot@ground]\nservices:\n" + first, ":2: hosts.g: expected a map"},
-      {"hosts:\n  g: {ssh: pilot@ground, netns: x}\nservices:\n" + first, ":2: hosts.g: expected exactly one of ssh, netns"},
-      {"hosts:\n  g: {ssh: pilot@ground,\n      port: 22}\nservices:\n" + first, ":3: hosts.g.port: unknown key for an ssh host"},
-      {"hosts:\n  g: {ssh: pilot@ground, workdir: opt/ct}\nservices:\n" + first, ":2: hosts.g.workdir: expected an absolute path"},
+      {"hosts:\n  g: {ssh: pilot@ground, netns: x}\nservices:\n" + first,
+       ":2: hosts.g: expected exactly one of ssh, netns"},
+      {"hosts:\n  g: {ssh: pilot@ground,\n      port: 22}\nservices:\n" + first,
+       ":3: hosts.g.port: unknown key for an ssh host"},
+      {"hosts:\n  g: {ssh: pilot@ground, workdir: opt/ct}\nservices:\n" + first,
+       ":2: hosts.g.workdir: expected an absolute path"},
       {"hosts:\n  g: {ssh: 'pilot@ground station'}\nservices:\n" + first, ":2: hosts.g.ssh: expected [USER@]HOST"},
       {"hosts:\n  v: {netns: 'ct/bad'}\nservices:\n" + first, ":2: hosts.v.netns: not a network namespace name"},
       {"hosts:\n  local: {netns: ctx}\nservices:\n" + first, ":2: hosts.local: not a host name"},
-      {"hosts:\n  a: {netns: ctx}\n  b: {netns: ctx}\nservices:\n" + first, ":3: hosts.b.netns: namespace ctx is also host a"},
+      {"hosts:\n  a: {netns: ctx}\n  b: {netns: ctx}\nservices:\n" + first,
+       ":3: hosts.b.netns: namespace ctx is also host a"},
       {"hosts:\n" + good_hosts + "services:\n" + first + "  - {name: x, executable: bin/tool, host: g}\n",
        ":9: services[1].executable: expected a name or an absolute path (host g runs it over ssh)"},
       {"hosts:\n" + good_hosts +
-           "netns_setup:\n  links:\n    - {hosts: [a, g], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-           "services:\n" + first,
+           "netns_setup:\n  links:\n    - {hosts: [a, g], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, "
+           "10.231.0.2/24]}\n"
+           "services:\n" +
+           first,
        ":7: netns_setup.links[0].hosts[1]: 'g' is not a netns host"},
       {"hosts:\n" + good_hosts +
-           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.300/24, 10.231.0.2/24]}\n"
-           "services:\n" + first,
+           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.300/24, "
+           "10.231.0.2/24]}\n"
+           "services:\n" +
+           first,
        ":7: netns_setup.links[0].addresses[0]: expected an IPv4 address"},
       {"hosts:\n" + good_hosts +
-           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [a-much-too-long-name, ct0], addresses: [10.231.0.1/24, "
-           "10.231.0.2/24]}\nservices:\n" + first,
+           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [a-much-too-long-name, ct0], addresses: "
+           "[10.231.0.1/24, "
+           "10.231.0.2/24]}\nservices:\n" +
+           first,
        ":7: netns_setup.links[0].interfaces[0]: not an interface name (at most 15"},
       {"hosts:\n" + good_hosts +
-           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.232.0.2/24]}\n"
-           "services:\n" + first,
+           "netns_setup:\n  links:\n    - {hosts: [a, b], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, "
+           "10.232.0.2/24]}\n"
+           "services:\n" +
+           first,
        ":7: netns_setup.links[0].addresses: expected two different addresses of one network"},
       {"hosts:\n" + good_hosts + link + "  colour: red\nservices:\n" + first, ":8: netns_setup.colour: unknown key"},
       // Valid hosts, but a service file is missing: refused before netns_setup makes anything.
@@ -116,8 +131,10 @@ TEST(LaunchHosts, BadHostEntriesAreRefusedWithFileKeyAndLineAndNothingStarts)
            "  - {name: x, executable: /bin/true, host: a, params_files: [missing.yaml]}\n",
        ":12: services[1].params_files[0]: no such file"},
       // A netns host whose namespace nobody made (as root: the namespace is missing; else: root is).
-      {"hosts:\n  v: {netns: " + ns_name("missing") + "}\nservices:\n" + first + "  - {name: x, executable: /bin/true, host: v}\n",
-       geteuid() == 0 ? ":2: hosts.v.netns: no network namespace " + ns_name("missing") : "hosts: netns hosts need root"},
+      {"hosts:\n  v: {netns: " + ns_name("missing") + "}\nservices:\n" + first +
+           "  - {name: x, executable: /bin/true, host: v}\n",
+       geteuid() == 0 ? ":2: hosts.v.netns: no network namespace " + ns_name("missing")
+                      : "hosts: netns hosts need root"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string file = d.write("bad" + std::to_string(i) + ".yaml", cases[i].yaml);
@@ -138,13 +155,15 @@ TEST(LaunchHosts, ANamespaceThatExistsIsNotTakenOverByNetnsSetup)
   LaunchDir d;
   const std::string mine = ns_name("own"), other = ns_name("new");
   ASSERT_EQ(std::system(("ip netns add " + mine).c_str()), 0);
-  const std::string file = d.write("launch.yaml", "hosts:\n  a: {netns: " + mine + "}\n  b: {netns: " + other +
-                                                      "}\nnetns_setup: {}\nservices:\n  - {name: x, executable: /bin/true, host: a}\n");
+  const std::string file =
+      d.write("launch.yaml", "hosts:\n  a: {netns: " + mine + "}\n  b: {netns: " + other +
+                                 "}\nnetns_setup: {}\nservices:\n  - {name: x, executable: /bin/true, host: a}\n");
   auto p = launch({file});
   const auto rc = p->wait_for_exit(20s);
   std::system(("ip netns del " + mine).c_str());
   ASSERT_EQ(rc, std::optional<int>(2)) << p->describe();
-  EXPECT_NE(p->errors().find(file + ":2: hosts.a.netns: network namespace " + mine + " exists already"), std::string::npos)
+  EXPECT_NE(p->errors().find(file + ":2: hosts.a.netns: network namespace " + mine + " exists already"),
+            std::string::npos)
       << p->errors();
   EXPECT_FALSE(netns_exists(other));
 }
@@ -159,17 +178,26 @@ TEST(LaunchHosts, DryRunPrintsTheExactCommandOfEachHostAndStartsNothing)
   const std::string file = d.write(
       "launch.yaml",
       "hosts:\n"
-      "  ground: {ssh: pilot@ground-station, workdir: /opt/curvetrack, bin_dir: /opt/curvetrack/bin, ssh_options: [-p, \"2222\"]}\n"
-      "  vehicle: {netns: " + ns_b + "}\n"
-      "  relay: {netns: " + ns_a + "}\n"
-      "netns_setup:\n"
-      "  links:\n"
-      "    - {hosts: [relay, vehicle], interfaces: [ct0, ct1], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-      "dds_profile: profile.xml\n"
-      "services:\n"
-      "  - {name: learner, host: ground, executable: curvetrack-learner, params_files: [p.yaml], environment: {MODE: a b}}\n"
-      "  - {name: sim, host: vehicle, executable: /bin/touch, namespace: /uav1, params_files: [p.yaml], args: [" + marker + "]}\n"
-      "  - {name: here, executable: /bin/touch, args: [" + marker + "]}\n");
+      "  ground: {ssh: pilot@ground-station, workdir: /opt/curvetrack, bin_dir: /opt/curvetrack/bin, ssh_options: [-p, "
+      "\"2222\"]}\n"
+      "  vehicle: {netns: " +
+          ns_b +
+          "}\n"
+          "  relay: {netns: " +
+          ns_a +
+          "}\n"
+          "netns_setup:\n"
+          "  links:\n"
+          "    - {hosts: [relay, vehicle], interfaces: [ct0, ct1], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
+          "dds_profile: profile.xml\n"
+          "services:\n"
+          "  - {name: learner, host: ground, executable: curvetrack-learner, params_files: [p.yaml], environment: "
+          "{MODE: a b}}\n"
+          "  - {name: sim, host: vehicle, executable: /bin/touch, namespace: /uav1, params_files: [p.yaml], args: [" +
+          marker +
+          "]}\n"
+          "  - {name: here, executable: /bin/touch, args: [" +
+          marker + "]}\n");
   auto p = launch({"--dry-run", file}, {{"ROS_DOMAIN_ID", "7"}});
   ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
   const std::string out = p->output();
@@ -183,16 +211,20 @@ TEST(LaunchHosts, DryRunPrintsTheExactCommandOfEachHostAndStartsNothing)
       "netns_setup: ip -n " + ns_b + " addr add 10.231.0.2/24 dev ct1\n",
       "netns_setup: ip -n " + ns_b + " link set ct1 up\n",
       "netns_setup (on exit): ip netns del " + ns_a + "; ip netns del " + ns_b + "\n",
-      "copy to ground: tar -C / -cf - " + rel + "/p.yaml " + rel + "/profile.xml | ssh -o BatchMode=yes -o ConnectTimeout=10 "
-      "-p 2222 pilot@ground-station 'cd /opt/curvetrack && mkdir -p .curvetrack-launch/files && tar -xf - -C "
-      ".curvetrack-launch/files'\n",
-      "learner@ground: ssh -o BatchMode=yes -o ConnectTimeout=10 -p 2222 pilot@ground-station 'cd /opt/curvetrack || exit 127; "
+      "copy to ground: tar -C / -cf - " + rel + "/p.yaml " + rel +
+          "/profile.xml | ssh -o BatchMode=yes -o ConnectTimeout=10 "
+          "-p 2222 pilot@ground-station 'cd /opt/curvetrack && mkdir -p .curvetrack-launch/files && tar -xf - -C "
+          ".curvetrack-launch/files'\n",
+      "learner@ground: ssh -o BatchMode=yes -o ConnectTimeout=10 -p 2222 pilot@ground-station 'cd /opt/curvetrack || "
+      "exit 127; "
       "exec sh -c ",
       // The domain of the launcher's environment goes with the service's own environment.
-      " curvetrack-launch env '\"'\"'MODE=a b'\"'\"' ROS_DOMAIN_ID=7 /opt/curvetrack/bin/curvetrack-learner --params-file "
-      ".curvetrack-launch/files" + d.dir + "/p.yaml --dds-profile .curvetrack-launch/files" + d.dir + "/profile.xml'\n",
-      "sim@vehicle: ip netns exec " + ns_b + " /bin/touch --ns /uav1 --params-file " + d.dir + "/p.yaml --dds-profile " + d.dir +
-          "/profile.xml " + marker + "\n",
+      " curvetrack-launch env '\"'\"'MODE=a b'\"'\"' ROS_DOMAIN_ID=7 /opt/curvetrack/bin/curvetrack-learner "
+      "--params-file "
+      ".curvetrack-launch/files" +
+          d.dir + "/p.yaml --dds-profile .curvetrack-launch/files" + d.dir + "/profile.xml'\n",
+      "sim@vehicle: ip netns exec " + ns_b + " /bin/touch --ns /uav1 --params-file " + d.dir +
+          "/p.yaml --dds-profile " + d.dir + "/profile.xml " + marker + "\n",
       "here: /bin/touch --dds-profile " + d.dir + "/profile.xml " + marker + "\n",
   };
   for (const auto& e : expected) EXPECT_NE(out.find(e), std::string::npos) << "missing: " << e << "\nin:\n" << out;
@@ -219,17 +251,20 @@ TEST(LaunchHosts, AnSshHostGetsItsFilesAndItsSignals)
                                    "echo up\n"
                                    "while :; do sleep 0.1; done\n",
                                    true);
-  const std::string file = d.write("launch.yaml", "grace_period: 10\nhosts:\n  ground: {ssh: pilot@ground, workdir: " + d.dir +
-                                                      "/remote}\nservices:\n  - {name: show, host: ground, executable: " + tool +
-                                                      ", params_files: [p.yaml]}\n");
+  const std::string file =
+      d.write("launch.yaml", "grace_period: 10\nhosts:\n  ground: {ssh: pilot@ground, workdir: " + d.dir +
+                                 "/remote}\nservices:\n  - {name: show, host: ground, executable: " + tool +
+                                 ", params_files: [p.yaml]}\n");
   const char* path = std::getenv("PATH");
   auto p = launch({file}, {{"PATH", d.dir + "/fakebin:" + (path ? path : "/usr/bin:/bin")}, {"ROS_DOMAIN_ID", "9"}});
   ASSERT_TRUE(p->wait_for_output("[show@ground] up", 20s)) << p->describe();
   const std::string copy = ".curvetrack-launch/files" + d.dir + "/p.yaml";
   EXPECT_TRUE(std::filesystem::exists(d.dir + "/remote/" + copy));
-  EXPECT_NE(p->output().find("[show@ground] in " + d.dir + "/remote domain 9 args --params-file " + copy), std::string::npos)
+  EXPECT_NE(p->output().find("[show@ground] in " + d.dir + "/remote domain 9 args --params-file " + copy),
+            std::string::npos)
       << p->output();
-  EXPECT_NE(p->output().find("[show@ground] content:   ros__parameters: {greeting: carried}"), std::string::npos) << p->output();
+  EXPECT_NE(p->output().find("[show@ground] content:   ros__parameters: {greeting: carried}"), std::string::npos)
+      << p->output();
   EXPECT_NE(p->output().find("[launch] copied 1 file(s) to host ground"), std::string::npos) << p->output();
   ::kill(p->pid(), SIGTERM);
   const auto rc = p->wait_for_exit(20s);
@@ -245,22 +280,29 @@ TEST(LaunchHosts, ARequiredServiceFailingInOneNamespaceStopsTheOtherAndEverythin
   LaunchDir d;
   const std::string ns_a = ns_name("fa"), ns_b = ns_name("fb");
   const std::string pid_file = d.dir + "/sleeper.pid";
-  const std::string file = d.write(
-      "launch.yaml",
-      "grace_period: 2\n"
-      "hosts:\n  ground: {netns: " + ns_a + "}\n  vehicle: {netns: " + ns_b + "}\n"
-      "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-      "services:\n"
-      "  - name: sleeper\n    host: vehicle\n    executable: /bin/sh\n    args: [-c, 'echo $$ > " + pid_file + "; exec sleep 60']\n"
-      "  - name: failer\n    host: ground\n    executable: /bin/sh\n"
-      "    args: [-c, 'ip -o addr show dev ct0; while [ ! -s " + pid_file + " ]; do sleep 0.05; done; exit 3']\n");
+  const std::string file =
+      d.write("launch.yaml",
+              "grace_period: 2\n"
+              "hosts:\n  ground: {netns: " +
+                  ns_a + "}\n  vehicle: {netns: " + ns_b +
+                  "}\n"
+                  "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], addresses: "
+                  "[10.231.0.1/24, 10.231.0.2/24]}\n"
+                  "services:\n"
+                  "  - name: sleeper\n    host: vehicle\n    executable: /bin/sh\n    args: [-c, 'echo $$ > " +
+                  pid_file +
+                  "; exec sleep 60']\n"
+                  "  - name: failer\n    host: ground\n    executable: /bin/sh\n"
+                  "    args: [-c, 'ip -o addr show dev ct0; while [ ! -s " +
+                  pid_file + " ]; do sleep 0.05; done; exit 3']\n");
   auto p = launch({file});
   const auto rc = p->wait_for_exit(30s);
   ASSERT_TRUE(rc.has_value()) << p->describe();
   EXPECT_EQ(*rc, 1) << p->describe();
   EXPECT_NE(p->output().find("[failer@ground] "), std::string::npos) << p->output();
   EXPECT_NE(p->output().find("inet 10.231.0.1/24"), std::string::npos) << p->output();  // in its own namespace
-  EXPECT_NE(p->errors().find("required service failer@ground failed: stopping the rest"), std::string::npos) << p->errors();
+  EXPECT_NE(p->errors().find("required service failer@ground failed: stopping the rest"), std::string::npos)
+      << p->errors();
   EXPECT_FALSE(pid_alive(pid_file));
   EXPECT_FALSE(netns_exists(ns_a) || netns_exists(ns_b));
   EXPECT_NE(p->output().find("[launch] netns_setup: deleted " + ns_b + ", " + ns_a), std::string::npos) << p->output();
@@ -271,15 +313,22 @@ TEST(LaunchHosts, SigintStopsEveryHostAndRemovesTheNamespaces)
   if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
   LaunchDir d;
   const std::string ns_a = ns_name("sa"), ns_b = ns_name("sb");
-  const std::string file = d.write(
-      "launch.yaml",
-      "grace_period: 2\n"
-      "hosts:\n  ground: {netns: " + ns_a + "}\n  vehicle: {netns: " + ns_b + "}\n"
-      "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-      "services:\n"
-      "  - {name: one, host: ground, executable: /bin/sh, args: [-c, 'echo $$ > " + d.dir + "/one.pid; echo up; exec sleep 60']}\n"
-      "  - {name: two, host: vehicle, executable: /bin/sh, args: [-c, 'echo $$ > " + d.dir + "/two.pid; echo up; exec sleep 60']}\n"
-      "  - {name: three, executable: /bin/sh, args: [-c, 'echo $$ > " + d.dir + "/three.pid; echo up; exec sleep 60']}\n");
+  const std::string file = d.write("launch.yaml",
+                                   "grace_period: 2\n"
+                                   "hosts:\n  ground: {netns: " +
+                                       ns_a + "}\n  vehicle: {netns: " + ns_b +
+                                       "}\n"
+                                       "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, "
+                                       "ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
+                                       "services:\n"
+                                       "  - {name: one, host: ground, executable: /bin/sh, args: [-c, 'echo $$ > " +
+                                       d.dir +
+                                       "/one.pid; echo up; exec sleep 60']}\n"
+                                       "  - {name: two, host: vehicle, executable: /bin/sh, args: [-c, 'echo $$ > " +
+                                       d.dir +
+                                       "/two.pid; echo up; exec sleep 60']}\n"
+                                       "  - {name: three, executable: /bin/sh, args: [-c, 'echo $$ > " +
+                                       d.dir + "/three.pid; echo up; exec sleep 60']}\n");
   auto p = launch({file});
   ASSERT_TRUE(p->wait_for_output("[one@ground] up", 20s)) << p->describe();
   ASSERT_TRUE(p->wait_for_output("[two@vehicle] up", 20s)) << p->describe();
@@ -305,19 +354,26 @@ TEST(LaunchHosts, AFlightAcrossTwoNamespaces)
   const std::string params = "$(repo)/deploy/params/";
   const std::string file = d.write(
       "launch.yaml",
-      "hosts:\n  ground: {netns: " + ns_a + "}\n  vehicle: {netns: " + ns_b + "}\n"
-      "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-      "dds_profile: $(repo)/deploy/profiles/udp.xml\n"
-      "services:\n"
-      "  - {name: planner, host: ground, executable: curvetrack-planner, namespace: /uav1, params_files: [" + params +
-          "planner_hil.yaml, " + params + "airframe_hil.yaml]}\n"
-      "  - {name: estimator, host: vehicle, executable: curvetrack-estimator, namespace: /uav1, params_files: [" + params +
+      "hosts:\n  ground: {netns: " + ns_a + "}\n  vehicle: {netns: " + ns_b +
+          "}\n"
+          "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], addresses: [10.231.0.1/24, "
+          "10.231.0.2/24]}\n"
+          "dds_profile: $(repo)/deploy/profiles/udp.xml\n"
+          "services:\n"
+          "  - {name: planner, host: ground, executable: curvetrack-planner, namespace: /uav1, params_files: [" +
+          params + "planner_hil.yaml, " + params +
+          "airframe_hil.yaml]}\n"
+          "  - {name: estimator, host: vehicle, executable: curvetrack-estimator, namespace: /uav1, params_files: [" +
+          params +
           "estimator.yaml]}\n"
-      "  - {name: controller, host: vehicle, executable: curvetrack-controller, namespace: /uav1, params_files: [" + params +
+          "  - {name: controller, host: vehicle, executable: curvetrack-controller, namespace: /uav1, params_files: [" +
+          params +
           "controller.yaml]}\n"
-      "  - name: sim\n    host: vehicle\n    executable: curvetrack-sim\n    namespace: /uav1\n"
-      "    params_files: [" + params + "sim_fixed_wing.yaml, " + params + "airframe_hil.yaml]\n"
-      "    parameters: {duration: 3.0, initial_poses: [0.0, 0.0, 0.0, 15.0]}\n    exit_with: true\n");
+          "  - name: sim\n    host: vehicle\n    executable: curvetrack-sim\n    namespace: /uav1\n"
+          "    params_files: [" +
+          params + "sim_fixed_wing.yaml, " + params +
+          "airframe_hil.yaml]\n"
+          "    parameters: {duration: 3.0, initial_poses: [0.0, 0.0, 0.0, 15.0]}\n    exit_with: true\n");
   auto p = launch({file});
   const auto rc = p->wait_for_exit(90s);
   ASSERT_EQ(rc, std::optional<int>(0)) << p->describe();

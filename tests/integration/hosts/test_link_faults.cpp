@@ -1,20 +1,21 @@
-// Issue 12 point 3: packet loss on the ground link, and a 10 s cut, during realtime flights of the
-// split (deploy/launch/split_flight.yaml). nftables in the vehicle's namespace drops 20 % of the
-// packets in and out of the link while the vehicle flies; the onboard loop (estimator ->
-// controller -> sim, all on the vehicle) must not lose a control step: the vehicle's own recording
-// holds a command for every state the estimator published once the loop is up. The ground recording stays a valid
-// file; how much of the flight it got is printed. Root, iproute2 and nft only; skipped otherwise.
+// Issue 12 point 3: packet loss on the ground link, and a 10 s cut of it, during realtime flights of
+// the split (deploy/launch/split_flight.yaml). nftables in the vehicle's namespace drops 5 % or 20 %
+// of the packets in and out of the link while the vehicle flies (or the link goes down for 10 s);
+// the onboard loop (estimator -> controller -> sim, all on the vehicle) must not lose a control
+// step: the vehicle's own recording holds a command for every state the estimator published once
+// the loop is up. The ground recording stays a valid file; how much of the flight it got is
+// printed. Root, iproute2 and nft only; skipped otherwise.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <algorithm>
 #include <map>
 #include <set>
 #include <thread>
@@ -62,7 +63,8 @@ long long dropped_packets(const std::string& ns)
   const std::string text = command_output("ip netns exec " + ns + " nft list table inet ctloss 2>/dev/null");
   if (text.empty()) return -1;
   long long total = 0;
-  for (std::size_t at = text.find("counter packets "); at != std::string::npos; at = text.find("counter packets ", at + 1))
+  for (std::size_t at = text.find("counter packets "); at != std::string::npos;
+       at = text.find("counter packets ", at + 1))
     total += std::stoll(text.substr(at + 16));
   return total;
 }
@@ -77,11 +79,14 @@ bool decode(const std::vector<std::uint8_t>& bytes, Msg& msg)
   return type.deserialize(&payload, &msg);
 }
 
-std::int64_t ns_of(const builtin_interfaces::msg::Time& t) { return std::int64_t{t.sec()} * 1'000'000'000LL + t.nanosec(); }
+std::int64_t ns_of(const builtin_interfaces::msg::Time& t)
+{
+  return std::int64_t{t.sec()} * 1'000'000'000LL + t.nanosec();
+}
 
 // The vehicle's recording: its states, and the commands computed for each.
 struct Onboard {
-  std::vector<std::int64_t> states;  // header stamps [ns], in recording order
+  std::vector<std::int64_t> states;      // header stamps [ns], in recording order
   std::map<std::int64_t, int> commands;  // state_stamp -> commands computed for it
   std::size_t safe = 0, truth = 0;
   std::size_t first = 0;    // states before the controller's first command
@@ -132,7 +137,8 @@ Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
   curvetrack::mcap::IndexedReader reader(file);
   reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
     ++g.count[c.topic];
-    if (t_ns && c.topic == "/uav1/state" && m.log_time >= t_ns && (g.first_state_after == 0 || m.log_time < g.first_state_after))
+    if (t_ns && c.topic == "/uav1/state" && m.log_time >= t_ns &&
+        (g.first_state_after == 0 || m.log_time < g.first_state_after))
       g.first_state_after = m.log_time;
   });
   return g;
@@ -141,16 +147,18 @@ Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
 std::uint64_t wall_now_ns()
 {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
-std::unique_ptr<ChildProcess> realtime_split_flight(const std::string& dir, const std::string& duration, const std::string& ground,
-                                                    const std::string& vehicle)
+std::unique_ptr<ChildProcess> realtime_split_flight(const std::string& dir, const std::string& duration,
+                                                    const std::string& ground, const std::string& vehicle)
 {
   return std::make_unique<ChildProcess>(
       std::vector<std::string>{kRepo + "/deploy/launch/curvetrack-launch", kRepo + "/deploy/launch/split_flight.yaml",
                                "mode:=realtime", "duration:=" + duration, "record:=" + dir + "/ground.mcap",
-                               "record_vehicle:=" + dir + "/onboard.mcap", "ground_ns:=" + ground, "vehicle_ns:=" + vehicle},
+                               "record_vehicle:=" + dir + "/onboard.mcap", "ground_ns:=" + ground,
+                               "vehicle_ns:=" + vehicle},
       std::map<std::string, std::string>{{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
 }
 
@@ -164,8 +172,11 @@ std::string missing_executable()
 
 }  // namespace
 
-TEST(LinkFaults, TwentyPercentLossOnTheGroundLinkCostsTheOnboardLoopNoControlStep)
+class LinkLoss : public ::testing::TestWithParam<int> {};  // percent of the link's packets dropped
+
+TEST_P(LinkLoss, OnTheGroundLinkCostsTheOnboardLoopNoControlStep)
 {
+  const std::string percent = std::to_string(GetParam());
   if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
   if (const auto why = missing_executable(); !why.empty()) GTEST_SKIP() << why;
   const std::string dir = curvetrack::test::make_temp_dir("link-faults");
@@ -174,15 +185,22 @@ TEST(LinkFaults, TwentyPercentLossOnTheGroundLinkCostsTheOnboardLoopNoControlSte
   auto flight = realtime_split_flight(dir, "20", ground, vehicle);
   ASSERT_TRUE(flight->wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight->describe();
 
-  // 20 % of the link's packets, both ways, dropped at the vehicle's end while it flies.
-  std::ofstream(dir + "/loss.nft") << "table inet ctloss {\n"
-                                      "  chain in { type filter hook input priority 0; iifname \"ct-link\" numgen random mod 100 < 20 counter drop; }\n"
-                                      "  chain out { type filter hook output priority 0; oifname \"ct-link\" numgen random mod 100 < 20 counter drop; }\n"
-                                      "}\n";
-  ASSERT_EQ(std::system(("ip netns exec " + vehicle + " nft -f " + dir + "/loss.nft").c_str()), 0) << flight->describe();
+  // That share of the link's packets, both ways, dropped at the vehicle's end while it flies.
+  std::ofstream(dir + "/loss.nft")
+      << "table inet ctloss {\n"
+         "  chain in { type filter hook input priority 0; iifname \"ct-link\" numgen random mod 100 < "
+      << percent
+      << " counter drop; }\n"
+         "  chain out { type filter hook output priority 0; oifname \"ct-link\" numgen random mod 100 < "
+      << percent
+      << " counter drop; }\n"
+         "}\n";
+  ASSERT_EQ(std::system(("ip netns exec " + vehicle + " nft -f " + dir + "/loss.nft").c_str()), 0)
+      << flight->describe();
   // The drop counters, read until the launcher deletes the namespace at the end of the flight.
   long long dropped = 0;
-  for (auto deadline = std::chrono::steady_clock::now() + 120s; flight->running() && std::chrono::steady_clock::now() < deadline;) {
+  for (auto deadline = std::chrono::steady_clock::now() + 120s;
+       flight->running() && std::chrono::steady_clock::now() < deadline;) {
     dropped = std::max(dropped, dropped_packets(vehicle));
     std::this_thread::sleep_for(200ms);
   }
@@ -199,13 +217,16 @@ TEST(LinkFaults, TwentyPercentLossOnTheGroundLinkCostsTheOnboardLoopNoControlSte
   const Ground g = read_ground(dir + "/ground.mcap");
   EXPECT_EQ(g.count.count("/uav1/mission/path") ? g.count.at("/uav1/mission/path") : 0u, 1u);
   const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
-  std::cout << "[ figures ] 20 % loss on the link: at least " << dropped << " packets dropped; onboard: " << o.states.size()
-            << " states, the first " << o.first << " before the controller's first command, " << o.without
-            << " uncommanded after it, " << o.commands.size() << " commanded, " << o.safe << " safe-mode commands, " << o.truth
+  std::cout << "[ figures ] " << percent << " % loss on the link: at least " << dropped
+            << " packets dropped; onboard: " << o.states.size() << " states, the first " << o.first
+            << " before the controller's first command, " << o.without << " uncommanded after it, " << o.commands.size()
+            << " commanded, " << o.safe << " safe-mode commands, " << o.truth
             << " truth; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state") << " states, "
             << n("/uav1/control/command") << " commands\n";
   std::filesystem::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(Percent, LinkLoss, ::testing::Values(5, 20));
 
 // A 10 s cut: the vehicle's end of the link goes down mid-flight and comes back. The onboard loop
 // goes on; the ground station gets data again once the link is back (the figure: how long after).
@@ -243,10 +264,11 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
   EXPECT_EQ(n("/uav1/mission/path"), 1u);
   std::cout << "[ figures ] 10 s cut: the ground's first vehicle state "
-            << static_cast<double>(g.first_state_after - up_ns) * 1e-9 << " s after the link came back; onboard: " << o.states.size()
-            << " states, the first " << o.first << " before the controller's first command, " << o.without
-            << " uncommanded after it, " << o.safe << " safe-mode commands; ground recording: " << n("/uav1/sim/truth")
-            << " truth, " << n("/uav1/state") << " states, " << n("/uav1/control/command") << " commands, "
-            << n("/uav1/sensors/imu") << " imu, " << n("/uav1/control/tracking") << " tracking\n";
+            << static_cast<double>(g.first_state_after - up_ns) * 1e-9
+            << " s after the link came back; onboard: " << o.states.size() << " states, the first " << o.first
+            << " before the controller's first command, " << o.without << " uncommanded after it, " << o.safe
+            << " safe-mode commands; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state")
+            << " states, " << n("/uav1/control/command") << " commands, " << n("/uav1/sensors/imu") << " imu, "
+            << n("/uav1/control/tracking") << " tracking\n";
   std::filesystem::remove_all(dir);
 }

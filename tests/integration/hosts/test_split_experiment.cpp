@@ -41,8 +41,9 @@ TEST(SplitExperiment, TheQuickExperimentOnNetnsHostsLearnsAndReportsWhatTheOneHo
   const std::string one = curvetrack::test::make_temp_dir("experiment-one");
   const std::string split = curvetrack::test::make_temp_dir("experiment-split");
   for (const auto& [out, hosts] : {std::pair{one, "local"}, std::pair{split, "netns"}}) {
-    ChildProcess run({"/usr/bin/env", "python3", kRunScript, "--quick", "--no-flight-learning", "--hosts", hosts, "--out", out},
-                     {{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
+    ChildProcess run(
+        {"/usr/bin/env", "python3", kRunScript, "--quick", "--no-flight-learning", "--hosts", hosts, "--out", out},
+        {{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
     const auto rc = run.wait_for_exit(240s);
     ASSERT_EQ(rc, std::optional<int>(0)) << hosts << "\n" << run.describe();
   }

@@ -26,7 +26,8 @@ const std::string kLauncher = kRepo + "/deploy/launch/curvetrack-launch";
 std::unique_ptr<ChildProcess> launch(std::vector<std::string> args)
 {
   args.insert(args.begin(), kLauncher);
-  return std::make_unique<ChildProcess>(std::move(args), std::map<std::string, std::string>{{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
+  return std::make_unique<ChildProcess>(std::move(args),
+                                        std::map<std::string, std::string>{{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
 }
 
 std::string netns_unavailable()
@@ -72,7 +73,8 @@ TEST_P(SplitFlight, InLockstepItIsTheOneHostFlight)
 {
   if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
   if (const auto why = missing_executable(kFlight); !why.empty()) GTEST_SKIP() << why;
-  if (GetParam() == "split_flight_discovery_server.yaml" && std::system("command -v fast-discovery-server >/dev/null 2>&1") != 0)
+  if (GetParam() == "split_flight_discovery_server.yaml" &&
+      std::system("command -v fast-discovery-server >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "needs fast-discovery-server (fastdds-tools)";
   TempDir d;
   const std::string duration = "duration:=10";
@@ -91,7 +93,8 @@ TEST_P(SplitFlight, InLockstepItIsTheOneHostFlight)
   // The one-line flight summaries agree, and so does every sample of the loop.
   const auto summary = [](const std::string& out) {
     const auto at = out.find("summary (sim");
-    return at == std::string::npos ? std::string() : out.substr(out.find(':', at) + 1, out.find('\n', at) - out.find(':', at));
+    return at == std::string::npos ? std::string()
+                                   : out.substr(out.find(':', at) + 1, out.find('\n', at) - out.find(':', at));
   };
   EXPECT_FALSE(summary(one->output()).empty()) << one->output();
   EXPECT_EQ(summary(split->output()), summary(one->output()));
@@ -106,7 +109,8 @@ TEST_P(SplitFlight, InLockstepItIsTheOneHostFlight)
     }
     EXPECT_GT(a.at(topic).size(), 400u) << topic;
     EXPECT_EQ(b.at(topic).size(), a.at(topic).size()) << topic;
-    EXPECT_TRUE(b.at(topic) == a.at(topic)) << topic << ": the split flight's samples differ from the one-host flight's";
+    EXPECT_TRUE(b.at(topic) == a.at(topic))
+        << topic << ": the split flight's samples differ from the one-host flight's";
   }
   ASSERT_TRUE(b.count("/uav1/mission/path"));
   EXPECT_EQ(b.at("/uav1/mission/path"), a.at("/uav1/mission/path"));
@@ -114,7 +118,9 @@ TEST_P(SplitFlight, InLockstepItIsTheOneHostFlight)
 
 INSTANTIATE_TEST_SUITE_P(Variants, SplitFlight,
                          ::testing::Values("split_flight.yaml", "split_flight_discovery_server.yaml"),
-                         [](const auto& info) { return info.param == "split_flight.yaml" ? "Multicast" : "DiscoveryServer"; });
+                         [](const auto& info) {
+                           return info.param == "split_flight.yaml" ? "Multicast" : "DiscoveryServer";
+                         });
 
 // On the Discovery Server variant a tool on the ground host sees the vehicle's topics through the
 // server with the SUPER_CLIENT profile, as docs/deployment.md tells a person to check.
@@ -133,8 +139,9 @@ TEST(SplitFlightDiscoveryServer, CurvetrackTopicOnTheGroundHostEchoesAVehicleTop
   auto split = launch({kRepo + "/deploy/launch/split_flight_discovery_server.yaml", "duration:=100000",
                        "ground_ns:=" + ground, "vehicle_ns:=" + vehicle});
   ASSERT_TRUE(split->wait_for_output("[launch] started sim@vehicle", 60s)) << split->describe();
-  ChildProcess topic({"/usr/bin/env", "ip", "netns", "exec", ground, bin("curvetrack-topic"), "echo", "/uav1/control/command",
-                      "--once", "--timeout", "60", "--dds-profile", kRepo + "/deploy/profiles/udp_link_super_client.xml"});
+  ChildProcess topic({"/usr/bin/env", "ip", "netns", "exec", ground, bin("curvetrack-topic"), "echo",
+                      "/uav1/control/command", "--once", "--timeout", "60", "--dds-profile",
+                      kRepo + "/deploy/profiles/udp_link_super_client.xml"});
   const auto rc = topic.wait_for_exit(90s);
   split->signal(SIGINT);
   EXPECT_EQ(rc, std::optional<int>(0)) << topic.describe() << split->describe();
@@ -156,19 +163,23 @@ TEST(SplitFlight, LearningPutsTheLearnerOnTheGroundAndTheLoopOnTheVehicle)
     ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
     const std::string out = p->output();
     const std::string repo = std::filesystem::canonical(kRepo).string();
-    EXPECT_NE(out.find("learner@ground (exit_with): ip netns exec ct-ground " + bin("curvetrack-learner") + " --params-file " +
-                       repo + "/deploy/params/learner_flight.yaml -p output_policy:=/tmp/x/flight_policy.yaml"),
+    EXPECT_NE(out.find("learner@ground (exit_with): ip netns exec ct-ground " + bin("curvetrack-learner") +
+                       " --params-file " + repo +
+                       "/deploy/params/learner_flight.yaml -p output_policy:=/tmp/x/flight_policy.yaml"),
               std::string::npos)
         << out;
-    EXPECT_NE(out.find("controller@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-controller") + " --ns /uav1 --params-file " +
-                       repo + "/deploy/params/controller_flight.yaml"),
+    EXPECT_NE(out.find("controller@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-controller") +
+                       " --ns /uav1 --params-file " + repo + "/deploy/params/controller_flight.yaml"),
               std::string::npos)
         << out;
-    EXPECT_NE(out.find("sim@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-sim") + " --ns /uav1 --params-file " + repo +
-                       "/deploy/params/airframe_hil.yaml --params-file " + repo + "/deploy/params/sim_flight_training.yaml"),
+    EXPECT_NE(out.find("sim@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-sim") + " --ns /uav1 --params-file " +
+                       repo + "/deploy/params/airframe_hil.yaml --params-file " + repo +
+                       "/deploy/params/sim_flight_training.yaml"),
               std::string::npos)
         << out;
     EXPECT_EQ(out.find("sim@vehicle (exit_with)"), std::string::npos) << out;  // the learner ends it
-    EXPECT_EQ(out.find("controller@vehicle", out.find("controller@vehicle") + 1), std::string::npos) << "two controllers\n" << out;
+    EXPECT_EQ(out.find("controller@vehicle", out.find("controller@vehicle") + 1), std::string::npos)
+        << "two controllers\n"
+        << out;
   }
 }
