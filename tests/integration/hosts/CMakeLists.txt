@@ -26,10 +26,12 @@ foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvet
 endforeach()
 
 # Network faults on the split's link (nftables in the vehicle's namespace) during a realtime flight.
+# Realtime flights: labelled slow, so not in the ASan set (a sanitizer build's realtime loop is
+# another measurement).
 curvetrack_add_gtest(test_integration_link_faults
   SOURCES test_link_faults.cpp
   DEPS curvetrack_mcap curvetrack_dds curvetrack_test_process
-  LABELS integration
+  LABELS integration slow
   TIMEOUT 300)
 foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder)
   if(TARGET ${dep})
