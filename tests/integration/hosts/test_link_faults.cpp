@@ -228,6 +228,60 @@ TEST_P(LinkLoss, OnTheGroundLinkCostsTheOnboardLoopNoControlStep)
 
 INSTANTIATE_TEST_SUITE_P(Percent, LinkLoss, ::testing::Values(5, 20));
 
+// The qdisc's drops and overlimits on the vehicle's end of the link, summed; -1 if unreadable.
+long long tbf_throttled(const std::string& ns)
+{
+  const std::string text = command_output("ip netns exec " + ns + " tc -s qdisc show dev ct-link 2>/dev/null");
+  const auto after = [&](const std::string& key) -> long long {
+    const auto at = text.find(key);
+    return at == std::string::npos ? -1 : std::stoll(text.substr(at + key.size()));
+  };
+  const long long dropped = after("dropped "), over = after("overlimits ");
+  return dropped < 0 || over < 0 ? -1 : dropped + over;
+}
+
+// Bandwidth: a token bucket (TBF; tc netem is absent on this kernel) of 64 kbit/s on the vehicle's
+// end of the link, far below what the vehicle sends the ground at 50 Hz.
+TEST(LinkFaults, A64KbitLinkCostsTheOnboardLoopNoControlStep)
+{
+  if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_executable(); !why.empty()) GTEST_SKIP() << why;
+  if (std::system("command -v tc >/dev/null 2>&1") != 0) GTEST_SKIP() << "needs tc (iproute2)";
+  const std::string dir = curvetrack::test::make_temp_dir("link-tbf");
+  const std::string id = std::to_string(getpid());
+  const std::string ground = "ctbg" + id, vehicle = "ctbv" + id;
+  auto flight = realtime_split_flight(dir, "20", ground, vehicle);
+  ASSERT_TRUE(flight->wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight->describe();
+  ASSERT_EQ(std::system(
+                ("ip netns exec " + vehicle + " tc qdisc add dev ct-link root tbf rate 64kbit burst 4kb latency 100ms")
+                    .c_str()),
+            0)
+      << flight->describe();
+  long long throttled = 0;
+  for (auto deadline = std::chrono::steady_clock::now() + 120s;
+       flight->running() && std::chrono::steady_clock::now() < deadline;) {
+    throttled = std::max(throttled, tbf_throttled(vehicle));
+    std::this_thread::sleep_for(200ms);
+  }
+  EXPECT_GT(throttled, 0) << "the token bucket held nothing back: no fault was made";
+  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
+
+  const Onboard o = read_onboard(dir + "/onboard.mcap");
+  ASSERT_GT(o.states.size(), 500u) << "the onboard recording holds too little of a 20 s flight at 50 Hz";
+  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
+  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
+                           << o.states.size() << ":" << o.which;
+  const Ground g = read_ground(dir + "/ground.mcap");
+  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
+  EXPECT_EQ(n("/uav1/mission/path"), 1u);
+  std::cout << "[ figures ] 64 kbit/s link: " << throttled
+            << " packets dropped or held (drops + overlimits); onboard: " << o.states.size() << " states, the first "
+            << o.first << " before the controller's first command, " << o.without << " uncommanded after it, " << o.safe
+            << " safe-mode commands; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state")
+            << " states, " << n("/uav1/control/command") << " commands\n";
+  std::filesystem::remove_all(dir);
+}
+
 // A 10 s cut: the vehicle's end of the link goes down mid-flight and comes back. The onboard loop
 // goes on; the ground station gets data again once the link is back (the figure: how long after).
 TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatchesUp)
