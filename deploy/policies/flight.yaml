@@ -1,12 +1,13 @@
 # Learnt from flight: deploy/curvetrack-launch deploy/launch/learn_flight.yaml (lockstep, seed 1; the 6-DOF
-# HIL airframe with the estimator, episodes in 0-3 m/s of wind with light gusts; docs/method.md section 4).
+# HIL airframe of deploy/params/airframe_hil.yaml with the estimator, episodes in 0-3 m/s of wind with light
+# gusts; docs/method.md section 4).
 basis: trig10
 basis_params: [50]
-weights: [352.39689645380747, 1694.7152595868019, 42.363254616368963, 157.11976303274096, 2.3208666316642623, 222.53836764046491, -1.4376717450242098, 4.8564440855376949, 7.397821704697205, 22.872615675337205]
+weights: [427.61072393572442, 1662.2664254556562, 46.119598592648387, 147.08334884703879, -5.8357852016269849, 205.07648827545944, -2.4211974112876571, -5.3665112545782243, 13.267608063072055, 21.347388576643773]
 Q: [[0.1, 0, 0], [0, 1, 0], [0, 0, 1]]
 R: [[1, 0], [0, 30]]
 box: {v_min: 10, v_max: 18, w_max: 0.6}
 v_d: 15
-iteration: 7
+iteration: 8
 converged: true
-residual: 1.0004653258914602
+residual: 0.9984105565009227
