@@ -34,7 +34,7 @@ bool wait_for_acknowledgments(eprosima::fastdds::dds::DataWriter* writer, std::c
 
 // What a typed endpoint tells its untyped base about the message type.
 struct TypeInfo {
-  std::string type_name;                                     // e.g. "curvetrack_msgs::msg::dds_::Path_"
+  std::string type_name;                                      // e.g. "curvetrack_msgs::msg::dds_::Path_"
   std::function<eprosima::fastdds::dds::TypeSupport()> make;  // a fresh TypeSupport of that type
 };
 

@@ -23,8 +23,8 @@ void ProgressTarget::restart(double s0)
 {
   if (!std::isfinite(s0)) throw std::invalid_argument("progress target start s0 must be finite");
   if (!path_.closed() && (s0 < 0.0 || s0 > path_.length()))
-    throw std::invalid_argument("progress target start s0 = " + std::to_string(s0) + " m is outside the open path [0, " +
-                                std::to_string(path_.length()) + "] m");
+    throw std::invalid_argument("progress target start s0 = " + std::to_string(s0) +
+                                " m is outside the open path [0, " + std::to_string(path_.length()) + "] m");
   s0_ = path_.closed() ? path_.normalize(s0) : s0;
   s_ = s0_;
 }
@@ -34,8 +34,10 @@ VtpState ProgressTarget::current() const
   VtpState state;
   state.travelled = s_ - s0_;
   const double length = path_.length();
-  if (path_.closed()) state.lap = static_cast<int>(std::min(std::floor(s_ / length), 2e9));
-  else state.end_reached = s_ >= length;
+  if (path_.closed())
+    state.lap = static_cast<int>(std::min(std::floor(s_ / length), 2e9));
+  else
+    state.end_reached = s_ >= length;
   state.point = path_.at(s_);
   return state;
 }

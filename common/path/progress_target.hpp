@@ -21,8 +21,8 @@
 namespace curvetrack::path {
 
 struct ProgressTargetParams {
-  double gain = 0.5;      // k [1/s]: along-track error decay rate; > 0
-  double rate_max = 40.0; // [m/s] fastest the target moves (catching up with a vehicle ahead); > 0
+  double gain = 0.5;       // k [1/s]: along-track error decay rate; > 0
+  double rate_max = 40.0;  // [m/s] fastest the target moves (catching up with a vehicle ahead); > 0
 };
 
 class ProgressTarget {
@@ -49,7 +49,7 @@ class ProgressTarget {
  private:
   Path path_;
   ProgressTargetParams params_;
-  double s_ = 0.0;        // unwrapped arc length since the start [m]
+  double s_ = 0.0;  // unwrapped arc length since the start [m]
   double s0_ = 0.0;
 };
 

@@ -7,8 +7,8 @@
 
 namespace curvetrack::service {
 
-// First installs the crash report (service/crash_report.hpp), names the logger after argv0 and reads its level (log::init). Returns the body's value;
-// an InputError (bad input found once running, e.g. a mission file, or a bad
+// First installs the crash report (service/crash_report.hpp), names the logger after argv0 and reads its level
+// (log::init). Returns the body's value; an InputError (bad input found once running, e.g. a mission file, or a bad
 // CURVETRACK_LOG_LEVEL): "<program>: error: ..." on stderr and exit code 2; any other exception
 // (Fast DDS refused an entity, a file could not be written): "<program>: error: ..." and exit
 // code 1. A tool that maps more of its own errors to 2 catches them in its body.

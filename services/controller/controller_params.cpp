@@ -50,7 +50,8 @@ config::Schema ControllerParams::schema()
                "target point: time (the paper's VTP, s = s0 + v_d t) or progress (beyond the paper: keeps to the "
                "vehicle's along-track progress, path/progress_target.hpp)")
       .one_of({"time", "progress"});
-  s.add_double("vtp_progress_gain", 0.5, "1/s", "vtp progress: decay rate k of the along-track error").range(0.01, 10.0);
+  s.add_double("vtp_progress_gain", 0.5, "1/s", "vtp progress: decay rate k of the along-track error")
+      .range(0.01, 10.0);
   s.add_double("max_step_gap", 0.2, "s", "a gap between states longer than this drops the open IRL interval").range(0.001, 60.0);
   return s;
 }

@@ -78,7 +78,7 @@ msg::VehicleState state_msg(const StateData& s, std::int64_t stamp_ns)
 }
 
 EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
-    : node_(node), params_(std::move(params)), estimator_(params_.ekf), clock_(node, params_.use_sim_time)
+    : node_(node), params_(params), estimator_(params_.ekf), clock_(node, params_.use_sim_time)
 {
   diagnostics_ = std::make_unique<service::Diagnostics>(node_, "estimator");
   // Durable: a controller whose reader matches after a state was published (start-up) still gets

@@ -137,7 +137,8 @@ UpdateOutcome PolicyLearner::update()
   }
   out.delta = (next - W_).norm();
   // Safeguarded: converged once no verified improvement is left (the incumbent is final).
-  if (safeguard_) converged_ = out.verdict == learning::SafeguardVerdict::kFinished;
+  if (safeguard_)
+    converged_ = out.verdict == learning::SafeguardVerdict::kFinished;
   else
     converged_ = params_.relative_tolerance ? out.delta < params_.tolerance * std::max(r.weights.norm(), 1e-300)
                                             : learning::weights_converged(W_, r.weights, params_.tolerance);

@@ -173,7 +173,8 @@ std::string usage()
          "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
          "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... "
          "[--basis NAME]]\n"
-         "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--cost-q Q1,Q2,Q3] [--cost-r R1,R2]\n"
+         "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--cost-q Q1,Q2,Q3] [--cost-r "
+         "R1,R2]\n"
          "  curvetrack-offline fly --path FILE [--controller KIND] [--policy FILE] [--sim-params FILE] [--sim-set "
          "'k:=v;...']\n"
          "        [--controller-params FILE] [--controller-set 'k:=v;...']\n"
@@ -429,8 +430,9 @@ int run_offline(int argc, char** argv, std::ostream& out, std::ostream& err)
       return run_episode(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "e0", "s0", "vd", "box", "dt", "duration", "out"}), out);
     if (command == "train") return run_train(Options(rest, {"config", "out"}), out);
     if (command == "evaluate")
-      return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts", "seed", "vd", "box", "dt",
-                                         "cost-q", "cost-r"}), out);
+      return run_evaluate(Options(rest, {"path", "controller", "weights", "basis", "basis-params", "policy", "starts",
+                                         "seed", "vd", "box", "dt", "cost-q", "cost-r"}),
+                          out);
     if (command == "fly") {
       std::vector<std::string> keys;
       for (const char* const* k = kFlyOptions; *k; ++k) keys.emplace_back(*k);

@@ -411,6 +411,7 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
   // Gaps: missing steps of the per-step topics (best effort, realtime, a late recorder).
   auto times = [](const auto& v, auto f) {
     std::vector<double> t;
+    t.reserve(v.size());
     for (const auto& x : v) t.push_back(f(x));
     return t;
   };

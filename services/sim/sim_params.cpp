@@ -184,7 +184,7 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.stop_when_all_crashed = p.get_bool("stop_when_all_crashed");
   r.wait_for_recorder = p.get_string("wait_for_recorder");
   if (!r.wait_for_recorder.empty() &&
-      names::node_name_error(r.wait_for_recorder.substr(r.wait_for_recorder.rfind('/') + 1)) != "")
+      !names::node_name_error(r.wait_for_recorder.substr(r.wait_for_recorder.rfind('/') + 1)).empty())
     throw p.error("wait_for_recorder", "not a node name: '" + r.wait_for_recorder + "'");
   r.recorder_topics = p.get_string_list("recorder_topics");
   for (const std::string& t : r.recorder_topics)

@@ -55,9 +55,8 @@ TEST(DdsContract, EveryTypeCrossesProcessesFieldForField)
   EXPECT_EQ(*rc, 0) << listener.describe() << talker.describe();
   const std::string out = listener.output();
   std::vector<std::string> types;  // every topic type of idl/, from the DDS layer's own list
-  curvetrack::dds::for_each_message_type([&](auto tag) {
-    types.push_back(curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kName);
-  });
+  curvetrack::dds::for_each_message_type(
+      [&](auto tag) { types.push_back(curvetrack::dds::MessageTraits<typename decltype(tag)::type>::kName); });
   ASSERT_EQ(types.size(), 16u);
   for (const std::string& type : types) {
     for (int k = 0; k < 3; ++k)

@@ -14,6 +14,7 @@ namespace {
 path::Path circle(double radius)
 {
   std::vector<Eigen::Vector2d> w;
+  w.reserve(24);
   for (int k = 0; k < 24; ++k) w.emplace_back(radius * std::cos(k * kPi / 12.0), radius * std::sin(k * kPi / 12.0));
   return path::Path(w, true);
 }

@@ -28,6 +28,7 @@ TEST(SampleRejections, CountsFromManyThreadsWithoutLosingOne)
 {
   SampleRejections r;
   std::vector<std::thread> threads;
+  threads.reserve(4);
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&r, t] {
       for (int i = 0; i < 1000; ++i) r.reject("/topic" + std::to_string(t % 2), "field", "why");

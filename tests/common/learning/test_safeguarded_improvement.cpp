@@ -7,7 +7,7 @@
 namespace curvetrack::learning {
 namespace {
 
-IrlSample sample(Eigen::Vector3d start, Eigen::Vector3d end, double rho, double interval = 0.5)
+IrlSample sample(const Eigen::Vector3d& start, const Eigen::Vector3d& end, double rho, double interval = 0.5)
 {
   IrlSample s;
   s.e_start = start;

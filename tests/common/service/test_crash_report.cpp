@@ -30,7 +30,8 @@ TEST(CrashReport, AbortIsReportedToo)
 {
   if (!crash_report_available()) GTEST_SKIP() << "sanitizer build: the sanitizer reports fatal signals";
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(crash_with(SIGABRT), testing::KilledBySignal(SIGABRT), "curvetrack-demo: fatal signal SIGABRT, backtrace:");
+  EXPECT_EXIT(crash_with(SIGABRT), testing::KilledBySignal(SIGABRT),
+              "curvetrack-demo: fatal signal SIGABRT, backtrace:");
 }
 
 }  // namespace

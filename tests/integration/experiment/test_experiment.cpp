@@ -1,6 +1,7 @@
 // deploy/experiments/paper/run.py --quick: phase 1 trains (a few iterations), phase 2 flies the five
 // controllers, phase 3 learns from flight, phase 4 sweeps, the report gets one row per controller, and
-// the learned policy never commands outside the box. Also: a bad argument is refused with exit 2 before anything starts.
+// the learned policy never commands outside the box. Also: a bad argument is refused with exit 2 before anything
+// starts.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -164,8 +165,7 @@ TEST(PaperExperiment, BadArgumentIsRefusedWithExit2)
 TEST(PaperExperiment, BadWindOrSeedIsRefusedWithExit2NamingTheOption)
 {
   if (!all_built()) GTEST_SKIP() << "an executable of the experiment is not built";
-  for (const auto& [option, value, message] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{
+  for (const auto& [option, value, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"--wind", "3", "--wind 3: expected two finite numbers"},
            {"--wind", "3,x", "--wind 3,x: expected two finite numbers"},
            {"--seed", "-1", "--seed -1: expected a non-negative integer"}}) {

@@ -94,10 +94,9 @@ TEST(Sweep, TwoConditionsWriteEveryColumnForEveryControllerAndAReport)
   std::string line;
   ASSERT_TRUE(std::getline(csv, line));
   const std::vector<std::string> header = split(line, ',');
-  for (const char* column :
-       {"controller", "wind_e", "wind_n", "gusts", "seed", "y_e_rmse_20", "psi_e_rmse_20", "max_abs_y_e_20",
-        "path_distance_rmse_20", "x_e_rmse_20", "u_w_saturated_fraction_20", "u_w_total_variation_per_s", "cost_J",
-        "commands_outside_box", "converge_time"})
+  for (const char* column : {"controller", "wind_e", "wind_n", "gusts", "seed", "y_e_rmse_20", "psi_e_rmse_20",
+                             "max_abs_y_e_20", "path_distance_rmse_20", "x_e_rmse_20", "u_w_saturated_fraction_20",
+                             "u_w_total_variation_per_s", "cost_J", "commands_outside_box", "converge_time"})
     EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column << " missing in " << line;
   std::set<std::string> flown;
   std::map<std::string, std::size_t> column;
@@ -113,8 +112,8 @@ TEST(Sweep, TwoConditionsWriteEveryColumnForEveryControllerAndAReport)
     EXPECT_TRUE(y > 0.0 && y < 50.0) << line;  // a flight, not a default
     EXPECT_GT(std::stod(f[column["cost_J"]]), 0.0) << line;
   }
-  EXPECT_EQ(flown, (std::set<std::string>{"irl 0.0,0.0", "irl 0.0,3.0", "plos 0.0,0.0", "plos 0.0,3.0",
-                                          "npfg 0.0,0.0", "npfg 0.0,3.0"}));
+  EXPECT_EQ(flown, (std::set<std::string>{"irl 0.0,0.0", "irl 0.0,3.0", "plos 0.0,0.0", "plos 0.0,3.0", "npfg 0.0,0.0",
+                                          "npfg 0.0,3.0"}));
   const std::string report = read_file(out + "/report.md");
   EXPECT_NE(report.find("| wind [m/s] | irl | plos | npfg |"), std::string::npos) << report;
   EXPECT_NE(read_file(out + "/README.md").find("--winds"), std::string::npos);

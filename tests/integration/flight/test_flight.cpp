@@ -286,11 +286,11 @@ TEST(Flight, RealtimeLearningFromFlightSwitchesVersionsWithoutAGapInCommands)
   auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
   // Plain improvement: every batch gives a version (the safeguard's refusals would make the number of
   // switches depend on the air). 24 samples of T = 0.5 s: a version every ~12 s of flight.
-  auto learner = start("curvetrack-learner",
-                       {"--params-file", params + "learner_flight.yaml", "-p", "improvement:=plain", "-p",
-                        "batch_size:=24", "-p", "max_iterations:=2", "-p", "tolerance:=1e-12", "-p",
-                        "episode_duration:=8.0", "-p", "probe.episodes:=0", "-p", "reset_retry:=0.5", "-p",
-                        "output_policy:=" + dir + "/policy.yaml"});
+  auto learner =
+      start("curvetrack-learner",
+            {"--params-file", params + "learner_flight.yaml", "-p", "improvement:=plain", "-p", "batch_size:=24", "-p",
+             "max_iterations:=2", "-p", "tolerance:=1e-12", "-p", "episode_duration:=8.0", "-p", "probe.episodes:=0",
+             "-p", "reset_retry:=0.5", "-p", "output_policy:=" + dir + "/policy.yaml"});
   ASSERT_TRUE(obs.wait_for_command_writer(30s)) << ctrl->describe();
   auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "airframe_hil.yaml", "--params-file",
                                       params + "sim_flight_training.yaml", "-p", "mode:=realtime"});

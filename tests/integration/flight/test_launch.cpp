@@ -58,10 +58,12 @@ TEST(Launch, BadYamlIsRefusedNamingTheFileAndKeyAndNothingStarts)
   const std::vector<Case> cases{
       {first + "  - name: second\n    executable: /bin/true\n    colour: red\n", "services[1].colour: unknown key"},
       {first + "  - name: second\n    executable: no-such-executable-xyz\n", "services[1].executable"},
-      {first + "  - name: second\n    executable: /bin/true\n    params_files: [missing.yaml]\n", "services[1].params_files[0]: no such file"},
+      {first + "  - name: second\n    executable: /bin/true\n    params_files: [missing.yaml]\n",
+       "services[1].params_files[0]: no such file"},
       {first + "  - name: first\n    executable: /bin/true\n", "duplicate service name"},
       {first + "  - name: second\n    executable: /bin/true\n    required: maybe\n", "services[1].required"},
-      {first + "  - name: second\n    executable: /bin/true\n    host: far.away\n", "services[1].host: no such host 'far.away' (hosts: local)"},
+      {first + "  - name: second\n    executable: /bin/true\n    host: far.away\n",
+       "services[1].host: no such host 'far.away' (hosts: local)"},
       {"services: [\n", "not valid YAML"},
       {"grace_period: 1\n", "services"},
   };

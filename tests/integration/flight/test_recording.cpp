@@ -89,6 +89,9 @@ bool have_all(std::string* missing)
 
 TEST(LockstepRecording, TwentyFlightsBackToBackAreRecordedWithoutLosingASample)
 {
+  const std::string kRecorderTopics =
+      std::string("recorder_topics:=[sim/truth, sim/episode, state, control/command, control/tracking, ") +
+      "sensors/gnss, sensors/imu, sensors/airspeed]";
   std::string missing;
   if (!have_all(&missing)) GTEST_SKIP() << missing << " is not built";
   const std::string dir = curvetrack::test::make_temp_dir("curvetrack-recording");
@@ -110,14 +113,10 @@ TEST(LockstepRecording, TwentyFlightsBackToBackAreRecordedWithoutLosingASample)
     ChildProcess controller({bin("curvetrack-controller"), "--ns", "/uav1", "--params-file", params + "controller.yaml",
                              "-p", "policy_file:=" + kSource + "/deploy/policies/default.yaml"});
     // The sim waits until the recorder reads every topic of the loop, sensors included.
-    ChildProcess sim(
-        {bin("curvetrack-sim"), "--ns", "/uav1", "--params-file", params + "sim_fixed_wing.yaml", "--params-file",
-         params + "airframe_hil.yaml", "-p", "duration:=" + std::to_string(kDuration), "-p",
-         "initial_poses:=[0, 0, 0, 15]", "-p", "seed:=" + std::to_string(flight + 1), "-p",
-         "wait_for_recorder:=recorder", "-p",
-         "recorder_topics:=[sim/truth, sim/episode, state, control/command, control/tracking, sensors/gnss, "
-         "sensors/imu, sensors/airspeed]",
-         "-p", "summary_file:=" + summary_file});
+    ChildProcess sim({bin("curvetrack-sim"), "--ns", "/uav1", "--params-file", params + "sim_fixed_wing.yaml",
+                      "--params-file", params + "airframe_hil.yaml", "-p", "duration:=" + std::to_string(kDuration),
+                      "-p", "initial_poses:=[0, 0, 0, 15]", "-p", "seed:=" + std::to_string(flight + 1), "-p",
+                      "wait_for_recorder:=recorder", "-p", kRecorderTopics, "-p", "summary_file:=" + summary_file});
     const auto sim_rc = sim.wait_for_exit(120s);
     ASSERT_EQ(sim_rc, std::optional<int>(0)) << sim.describe() << controller.describe() << estimator.describe();
     for (ChildProcess* p : {&controller, &estimator, &planner}) p->signal(SIGTERM);

@@ -175,29 +175,25 @@ TEST(LaunchHosts, DryRunPrintsTheExactCommandOfEachHostAndStartsNothing)
   const std::string ns_a = ns_name("dra"), ns_b = ns_name("drb");
   d.write("p.yaml", "x:\n  ros__parameters: {}\n");
   d.write("profile.xml", "<dds/>\n");
-  const std::string file = d.write(
-      "launch.yaml",
+  // Built piece by piece: the namespaces and the marker are this test's own.
+  std::string text =
       "hosts:\n"
-      "  ground: {ssh: pilot@ground-station, workdir: /opt/curvetrack, bin_dir: /opt/curvetrack/bin, ssh_options: [-p, "
-      "\"2222\"]}\n"
-      "  vehicle: {netns: " +
-          ns_b +
-          "}\n"
-          "  relay: {netns: " +
-          ns_a +
-          "}\n"
-          "netns_setup:\n"
-          "  links:\n"
-          "    - {hosts: [relay, vehicle], interfaces: [ct0, ct1], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
-          "dds_profile: profile.xml\n"
-          "services:\n"
-          "  - {name: learner, host: ground, executable: curvetrack-learner, params_files: [p.yaml], environment: "
-          "{MODE: a b}}\n"
-          "  - {name: sim, host: vehicle, executable: /bin/touch, namespace: /uav1, params_files: [p.yaml], args: [" +
-          marker +
-          "]}\n"
-          "  - {name: here, executable: /bin/touch, args: [" +
-          marker + "]}\n");
+      "  ground: {ssh: pilot@ground-station, workdir: /opt/curvetrack, bin_dir: /opt/curvetrack/bin, "
+      "ssh_options: [-p, \"2222\"]}\n";
+  text += "  vehicle: {netns: " + ns_b + "}\n";
+  text += "  relay: {netns: " + ns_a + "}\n";
+  text +=
+      "netns_setup:\n"
+      "  links:\n"
+      "    - {hosts: [relay, vehicle], interfaces: [ct0, ct1], addresses: [10.231.0.1/24, 10.231.0.2/24]}\n"
+      "dds_profile: profile.xml\n"
+      "services:\n"
+      "  - {name: learner, host: ground, executable: curvetrack-learner, params_files: [p.yaml], "
+      "environment: {MODE: a b}}\n";
+  text += "  - {name: sim, host: vehicle, executable: /bin/touch, namespace: /uav1, params_files: [p.yaml], args: [" +
+          marker + "]}\n";
+  text += "  - {name: here, executable: /bin/touch, args: [" + marker + "]}\n";
+  const std::string file = d.write("launch.yaml", text);
   auto p = launch({"--dry-run", file}, {{"ROS_DOMAIN_ID", "7"}});
   ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
   const std::string out = p->output();

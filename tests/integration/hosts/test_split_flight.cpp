@@ -163,11 +163,12 @@ TEST(SplitFlight, LearningPutsTheLearnerOnTheGroundAndTheLoopOnTheVehicle)
     ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
     const std::string out = p->output();
     const std::string repo = std::filesystem::canonical(kRepo).string();
-    EXPECT_NE(out.find("learner@ground (exit_with): ip netns exec ct-ground " + bin("curvetrack-learner") +
-                       " --params-file " + repo +
-                       "/deploy/params/learner_flight.yaml -p output_policy:=/tmp/x/flight_policy.yaml"),
-              std::string::npos)
-        << out;
+    std::string expected = "learner@ground (exit_with): ip netns exec ct-ground ";
+    expected += bin("curvetrack-learner");
+    expected += " --params-file ";
+    expected += repo;
+    expected += "/deploy/params/learner_flight.yaml -p output_policy:=/tmp/x/flight_policy.yaml";
+    EXPECT_NE(out.find(expected), std::string::npos) << out;
     EXPECT_NE(out.find("controller@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-controller") +
                        " --ns /uav1 --params-file " + repo + "/deploy/params/controller_flight.yaml"),
               std::string::npos)

@@ -37,7 +37,7 @@ std::unique_ptr<ChildProcess> start(const std::string& path, std::vector<std::st
 std::string discovery_server()
 {
   for (const char* dir : {"/usr/bin", "/usr/local/bin"}) {
-    const std::string p = std::string(dir) + "/fast-discovery-server";
+    std::string p = std::string(dir) + "/fast-discovery-server";
     if (std::filesystem::exists(p)) return p;
   }
   return {};

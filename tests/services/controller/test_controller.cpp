@@ -534,5 +534,5 @@ TEST(OnboardController, ProgressTargetKeepsToTheVehicleWhereThePapersVtpRunsAway
   EXPECT_NEAR(moving_x_e, 0.0, 0.05);
   const auto [time_x_e, time_s] = run(controller::TargetMode::kTime, 12.0);
   EXPECT_NEAR(time_s, 100.0 + 19.0 * 2.0, 1e-6);  // v_d 19 m/s, whatever the vehicle does
-  EXPECT_LT(time_x_e, -13.0);                      // 14 m behind it
+  EXPECT_LT(time_x_e, -13.0);                     // 14 m behind it
 }

@@ -104,8 +104,8 @@ TEST(ControllerHotPath, NoAllocationPerControlStepForEveryKindAndTarget)
         params.sample_interval = 0.5;
       }
       const long n = allocations_in_flight(params, 50, 1000);
-      EXPECT_EQ(n, 0) << kind << (mode == controller::TargetMode::kProgress ? " (vtp progress)" : " (vtp time)")
-                      << ": " << n << " allocations in 1000 control steps";
+      EXPECT_EQ(n, 0) << kind << (mode == controller::TargetMode::kProgress ? " (vtp progress)" : " (vtp time)") << ": "
+                      << n << " allocations in 1000 control steps";
     }
   }
 }

@@ -102,7 +102,7 @@ TEST(MissionPlanner, RequestsAreValidatedWithTheirOwnBox)
 }
 
 namespace {
-mission_planner::MissionPlannerParams params_from(std::vector<std::string> args)
+mission_planner::MissionPlannerParams params_from(const std::vector<std::string>& args)
 {
   const config::Parameters parsed = config::parse(args, mission_planner::MissionPlannerParams::schema());
   return mission_planner::MissionPlannerParams::from(parsed.values);

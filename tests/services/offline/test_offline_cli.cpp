@@ -125,7 +125,8 @@ TEST(OfflineEvaluate, ReportsFractionMeanAndWorstCost)
 // the same way, and a heavier state weight makes J larger.
 TEST(OfflineEvaluate, AnotherYardstickCostChangesJButNotTheFlight)
 {
-  const std::vector<std::string> base{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "5", "--seed", "3"};
+  const std::vector<std::string> base{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "5",
+                                      "--seed",   "3"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = base;
     args.insert(args.end(), extra.begin(), extra.end());
