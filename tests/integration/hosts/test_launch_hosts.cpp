@@ -211,9 +211,8 @@ TEST(LaunchHosts, DryRunPrintsTheExactCommandOfEachHostAndStartsNothing)
           "/profile.xml | ssh -o BatchMode=yes -o ConnectTimeout=10 "
           "-p 2222 pilot@ground-station 'cd /opt/curvetrack && mkdir -p .curvetrack-launch/files && tar -xf - -C "
           ".curvetrack-launch/files'\n",
-      "learner@ground: ssh -o BatchMode=yes -o ConnectTimeout=10 -p 2222 pilot@ground-station 'cd /opt/curvetrack || "
-      "exit 127; "
-      "exec sh -c ",
+      std::string("learner@ground: ssh -o BatchMode=yes -o ConnectTimeout=10 -p 2222 pilot@ground-station ") +
+          "'cd /opt/curvetrack || exit 127; exec sh -c ",
       // The domain of the launcher's environment goes with the service's own environment.
       " curvetrack-launch env '\"'\"'MODE=a b'\"'\"' ROS_DOMAIN_ID=7 /opt/curvetrack/bin/curvetrack-learner "
       "--params-file "

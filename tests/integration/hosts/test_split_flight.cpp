@@ -173,11 +173,14 @@ TEST(SplitFlight, LearningPutsTheLearnerOnTheGroundAndTheLoopOnTheVehicle)
                        " --ns /uav1 --params-file " + repo + "/deploy/params/controller_flight.yaml"),
               std::string::npos)
         << out;
-    EXPECT_NE(out.find("sim@vehicle: ip netns exec ct-vehicle " + bin("curvetrack-sim") + " --ns /uav1 --params-file " +
-                       repo + "/deploy/params/airframe_hil.yaml --params-file " + repo +
-                       "/deploy/params/sim_flight_training.yaml"),
-              std::string::npos)
-        << out;
+    std::string sim = "sim@vehicle: ip netns exec ct-vehicle ";
+    sim += bin("curvetrack-sim");
+    sim += " --ns /uav1 --params-file ";
+    sim += repo;
+    sim += "/deploy/params/airframe_hil.yaml --params-file ";
+    sim += repo;
+    sim += "/deploy/params/sim_flight_training.yaml";
+    EXPECT_NE(out.find(sim), std::string::npos) << out;
     EXPECT_EQ(out.find("sim@vehicle (exit_with)"), std::string::npos) << out;  // the learner ends it
     EXPECT_EQ(out.find("controller@vehicle", out.find("controller@vehicle") + 1), std::string::npos)
         << "two controllers\n"

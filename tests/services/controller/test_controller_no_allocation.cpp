@@ -57,7 +57,7 @@ msg::Path path_message(const path::PathFile& pf)
 }
 
 // Allocations during `steps` control steps after `warm_up` steps, flying the kinematic model.
-long allocations_in_flight(controller::ControllerParams params, int warm_up, int steps)
+long allocations_in_flight(const controller::ControllerParams& params, int warm_up, int steps)
 {
   const path::PathFile pf = path::load_path_file(kSource + "/deploy/paths/hil.yaml");
   controller::OnboardController c(params);
