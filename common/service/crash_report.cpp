@@ -17,6 +17,7 @@
 
 namespace curvetrack::service {
 
+#ifndef CURVETRACK_SANITIZED
 namespace {
 
 constexpr int kFatalSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
@@ -78,6 +79,7 @@ void on_fatal_signal(int sig, siginfo_t* info, void*)
 }
 
 }  // namespace
+#endif  // CURVETRACK_SANITIZED
 
 bool crash_report_available()
 {
