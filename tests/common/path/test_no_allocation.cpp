@@ -1,32 +1,13 @@
 // at() and nearest() run in the control loop and in training loops: they must not allocate.
-// This file replaces the global operator new of the test binary to count allocations.
+// The binary counts allocations with tests/support/allocation_counter.hpp.
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "path/path.hpp"
 #include "path/vtp.hpp"
 #include "path_fixtures.hpp"
+#include "support/allocation_counter.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// The replacements pair malloc with free; GCC (at -O1, where it inlines them into gtest's
-// `new TestClass`) takes the builtin operator new for the allocator and warns of a mismatch.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size)
-{
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using curvetrack::test::g_allocations;
 
 TEST(PathHotPath, AtNearestAndVtpDoNotAllocate)
 {

@@ -1,34 +1,16 @@
 // The control hot path allocates nothing once running: OnboardController::on_state (the VTP or the
 // progress target, the feed-forward, the law, the tracking status and the IRL sample) for every kind.
-// This file replaces the global operator new of its test binary to count allocations.
+// Its own binary: it counts allocations with tests/support/allocation_counter.hpp.
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "controller/controller.hpp"
 #include "learning/policy_file.hpp"
 #include "model/kinematic_model.hpp"
 #include "path/path_file.hpp"
+#include "support/allocation_counter.hpp"
 #include "time/time_point.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// The replacements pair malloc with free (see tests/common/path/test_no_allocation.cpp).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size)
-{
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using curvetrack::test::g_allocations;
 
 using namespace curvetrack;
 namespace msg = curvetrack_msgs::msg;
