@@ -3,4 +3,5 @@
 curvetrack_add_library(curvetrack_learning
   SOURCES irl_sample.cpp policy_evaluation.cpp lqr.cpp closed_loop.cpp tracking_evaluation.cpp
           policy_iteration.cpp yaml_fields.cpp policy_file.cpp training_config.cpp safeguarded_improvement.cpp
-  DEPS curvetrack_control curvetrack_model curvetrack_path curvetrack_core Eigen3::Eigen yaml-cpp)
+          irl_sampler.cpp
+  DEPS curvetrack_control curvetrack_model curvetrack_path curvetrack_time curvetrack_core Eigen3::Eigen yaml-cpp)

@@ -1,9 +1,12 @@
 #include "learning/closed_loop.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "core/angles.hpp"
+#include "learning/irl_sampler.hpp"
+#include "time/time_point.hpp"
 
 namespace curvetrack::learning {
 
@@ -37,8 +40,6 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
   controller.reset();
   EpisodeResult out;
   const long steps = std::lround(std::floor(st.duration / st.dt + 1e-9));
-  const long interval_steps = st.sample_interval > 0.0 ? std::lround(st.sample_interval / st.dt) : 0;
-  const long spacing_steps = std::max(interval_steps, std::lround(st.sample_spacing / st.dt));
   const bool closed = path_.closed();
   const double length = path_.length();
 
@@ -53,12 +54,18 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
   model::Pose pose{pose_c.x, pose_c.y, pose_c.psi};
 
   if (st.record) out.rows.reserve(static_cast<std::size_t>(steps));
-  // IRL sample bookkeeping: the open interval's start error, start step and running integral.
-  bool sampling = false;
-  long sample_start_step = 0;
-  long next_sample_step = 0;
-  Eigen::Vector3d sample_start_error = Eigen::Vector3d::Zero();
-  double sample_rho = 0.0;
+  // IRL samples: the one integrator of rho, shared with the onboard controller.
+  std::optional<IrlSampler> sampler;
+  if (st.sample_interval > 0.0) {
+    sampler.emplace(IrlSamplerParams{time::seconds_to_nanoseconds(st.sample_interval),
+                                     time::seconds_to_nanoseconds(st.sample_spacing)});
+  }
+  const std::int64_t dt_ns = time::seconds_to_nanoseconds(st.dt);
+  auto sample_step = [&](long k, const Eigen::Vector3d& e, double E, double U) {
+    if (!sampler) return;
+    const SamplerStep s = sampler->step(k * dt_ns, e, E, U, st.policy_version, 0);
+    if (s.closed) out.samples.push_back(s.closed->sample);
+  };
 
   double t = 0.0;
   double airspeed = st.v_d;  // what the vehicle flies: the last command (no lag in (46))
@@ -77,6 +84,11 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     const control::ControlCommand cmd = controller.compute(ctx);
     airspeed = cmd.u_v;
     const Eigen::Vector3d e = cmd.error;
+    const control::FeedbackBounds bounds = control::feedback_bounds(cmd.u_bar, controller.box());
+    const double U = control::input_cost(cmd.u_tilde, bounds, st.cost.r);
+    const double E0 = control::state_cost(e, st.cost.Q);
+    // The interval ending at this step closes with this step's error, as the controller's does.
+    sample_step(k, e, E0, U);
     if (std::abs(e.x()) > st.cut_radius || std::abs(e.y()) > st.cut_radius) {
       out.cut = true;
       break;
@@ -84,17 +96,6 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     if (std::abs(e.y()) >= st.y_tolerance) out.last_off_path = t;
     out.max_position_error = std::max(out.max_position_error, std::max(std::abs(e.x()), std::abs(e.y())));
     if (!controller.box().contains(cmd.u_v, cmd.u_w)) ++out.outside_box;
-
-    const control::FeedbackBounds bounds = control::feedback_bounds(cmd.u_bar, controller.box());
-    const double U = control::input_cost(cmd.u_tilde, bounds, st.cost.r);
-    const double E0 = control::state_cost(e, st.cost.Q);
-
-    if (interval_steps > 0 && !sampling && k >= next_sample_step) {
-      sampling = true;
-      sample_start_step = k;
-      sample_start_error = e;
-      sample_rho = 0.0;
-    }
 
     const model::Pose next = model_.step(pose, cmd.u_v, cmd.u_w, st.dt);
     // E at the end of the step, for the trapezoid (U is constant over the step: zero-order hold).
@@ -106,28 +107,16 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     if (t < st.cost_horizon) out.cost += step_cost * std::min(1.0, (st.cost_horizon - t) / st.dt);
 
     if (st.record)
-      out.rows.push_back({t, pose.x, pose.y, wrap_angle(pose.psi), vtp.s, vtp.x, vtp.y, vtp.psi, vtp.kappa, e.x(), e.y(), e.z(), cmd.u_v,
-                          cmd.u_w, E0 + U});
-    if (sampling) {
-      sample_rho += step_cost;
-      if (k + 1 - sample_start_step == interval_steps) {
-        IrlSample s;
-        s.policy_version = st.policy_version;
-        s.e_start = sample_start_error;
-        s.e_end = e_next;
-        s.rho = sample_rho;
-        s.interval = st.sample_interval;
-        out.samples.push_back(s);
-        sampling = false;
-        next_sample_step = sample_start_step + spacing_steps;
-      }
-    }
+      out.rows.push_back({t, pose.x, pose.y, wrap_angle(pose.psi), vtp.s, vtp.x, vtp.y, vtp.psi, vtp.kappa, e.x(),
+                          e.y(), e.z(), cmd.u_v, cmd.u_w, E0 + U});
     pose = next;
     t += st.dt;
   }
   out.duration = out.cut ? t : steps * st.dt;
   bool dummy = false;
   out.final_error = control::frenet_error({pose.x, pose.y, pose.psi}, vtp_at(out.duration, dummy));
+  // The interval that ends with the run closes on the final error (no command follows it).
+  if (!out.cut) sample_step(steps, out.final_error, control::state_cost(out.final_error, st.cost.Q), 0.0);
   return out;
 }
 

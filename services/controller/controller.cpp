@@ -38,7 +38,10 @@ bool finite(double v) { return std::isfinite(v); }
 }  // namespace
 
 OnboardController::OnboardController(ControllerParams params, std::optional<learning::PolicyFile> initial)
-    : params_(std::move(params))
+    : params_(std::move(params)),
+      sampler_(learning::IrlSamplerParams{time::seconds_to_nanoseconds(params_.sample_interval),
+                                          time::seconds_to_nanoseconds(params_.sample_spacing),
+                                          time::seconds_to_nanoseconds(params_.max_step_gap)})
 {
   cost_.Q = Eigen::Vector3d(params_.q_diag[0], params_.q_diag[1], params_.q_diag[2]).asDiagonal();
   cost_.r = Eigen::Vector2d(params_.r_diag[0], params_.r_diag[1]);
@@ -211,15 +214,13 @@ bool OnboardController::on_episode(const msg::EpisodeStart& m)
   // A pose reset: the VTP starts abeam the vehicle.
   if (m.kind() == msg::EpisodeStart_Constants::KIND_RESET_POSE) s0 = path_->nearest(m.x(), m.y());
   restart_vtp(s0, t_r);
-  close_interval(interval_open_);
-  have_next_interval_ = false;
+  if (sampler_.abandon(true)) ++counters_.dropped_intervals;
   return have_state_ && last_stamp_ns_ >= t_r;
 }
 
 void OnboardController::close_interval(bool count_drop)
 {
-  if (interval_open_ && count_drop) ++counters_.dropped_intervals;
-  interval_open_ = false;
+  if (sampler_.abandon(false) && count_drop) ++counters_.dropped_intervals;
 }
 
 std::optional<StepOutput> OnboardController::on_state(const msg::VehicleState& m)
@@ -268,7 +269,7 @@ std::optional<msg::ControlCommand> OnboardController::safe_command(std::int64_t 
   if (now_ns - last_stamp_ns_ <= time::seconds_to_nanoseconds(params_.state_timeout)) return std::nullopt;
   safe_mode_ = true;
   ++counters_.stale_state;
-  close_interval(interval_open_);
+  close_interval(true);
   return make_safe(now_ns);
 }
 
@@ -302,7 +303,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   if (m.status() == Status::STATUS_INITIALIZING || m.status() == Status::STATUS_FAILED) {
     ++counters_.unusable_states;
     last_stamp_ns_ = t_ns;
-    close_interval(interval_open_);
+    close_interval(true);
     StepOutput out;
     // Labelled apart from the stale-state "safe" command: this one is expected at start-up.
     out.command = make_safe(t_ns, m.status() == Status::STATUS_INITIALIZING ? "initializing" : "failed");
@@ -343,7 +344,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     ++counters_.nonfinite_commands;
     out.command = make_safe(t_ns);
     out.command.episode(episode_);
-    close_interval(interval_open_);
+    close_interval(true);
     return out;
   }
   if (!box_.contains(cmd.u_v, cmd.u_w)) {
@@ -391,47 +392,27 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   ts.end_reached(ref.end_reached);
 
   if (params_.kind == control::ControllerKind::kIrl && params_.publish_samples) {
-    const std::int64_t T_ns = time::seconds_to_nanoseconds(params_.sample_interval);
-    const std::int64_t gap_ns = time::seconds_to_nanoseconds(params_.max_step_gap);
-    if (interval_open_) {
-      const std::int64_t dt_ns = t_ns - prev_ns_;
-      if (recomputing || dt_ns <= 0 || dt_ns > gap_ns || interval_version_ != policy_version() || interval_episode_ != episode_) {
-        close_interval(true);
-        have_next_interval_ = false;
-      } else {
-        const double dt = seconds(dt_ns);
-        rho_ += 0.5 * (prev_E_ + E) * dt + prev_U_ * dt;
-        if (t_ns - interval_start_ns_ >= T_ns - 1000) {  // 1 us slack for stamp rounding
-          msg::IrlSample s;
-          time::to_idl(t_ns, s.header().stamp());
-          s.policy_version(interval_version_);
-          s.episode(interval_episode_);
-          s.sequence_number(++sequence_);
-          for (int i = 0; i < 3; ++i) {
-            s.e_start()[i] = interval_e_start_[i];
-            s.e_end()[i] = cmd.error[i];
-          }
-          s.rho(rho_);
-          s.interval(seconds(t_ns - interval_start_ns_));
-          out.sample = s;
-          ++counters_.samples;
-          interval_open_ = false;
-          next_interval_ns_ = interval_start_ns_ + std::max(T_ns, time::seconds_to_nanoseconds(params_.sample_spacing));
-          have_next_interval_ = true;
-        }
+    if (recomputing && sampler_.interval_open()) {  // a policy being swapped in: the open interval is dropped
+      sampler_.abandon(true);
+      ++counters_.dropped_intervals;
+    }
+    const learning::SamplerStep st = sampler_.step(t_ns, cmd.error, E, U, policy_version(), episode_);
+    if (st.dropped) ++counters_.dropped_intervals;
+    if (st.closed) {
+      msg::IrlSample s;
+      time::to_idl(t_ns, s.header().stamp());
+      s.policy_version(st.closed->sample.policy_version);
+      s.episode(st.closed->episode);
+      s.sequence_number(++sequence_);
+      for (int i = 0; i < 3; ++i) {
+        s.e_start()[i] = st.closed->sample.e_start[i];
+        s.e_end()[i] = st.closed->sample.e_end[i];
       }
+      s.rho(st.closed->sample.rho);
+      s.interval(st.closed->sample.interval);
+      out.sample = s;
+      ++counters_.samples;
     }
-    if (!interval_open_ && (!have_next_interval_ || t_ns >= next_interval_ns_ - 1000)) {
-      interval_open_ = true;
-      interval_start_ns_ = t_ns;
-      interval_e_start_ = cmd.error;
-      rho_ = 0.0;
-      interval_version_ = policy_version();
-      interval_episode_ = episode_;
-    }
-    prev_ns_ = t_ns;
-    prev_E_ = E;
-    prev_U_ = U;
   }
   return out;
 }

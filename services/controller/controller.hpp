@@ -11,6 +11,7 @@
 // * IRL samples (irl kind): rho = integral of E + U integrated at the control rate (trapezoid on E,
 //   U held over each step: zero-order hold), one sample per interval T, stamped with the policy
 //   version and episode; an interval is dropped on a policy switch, a new episode, or a state gap.
+//   learning::IrlSampler does the integral, the same class the offline trainer uses.
 // * Policy updates: applied only if newer, basis known, size matching, all weights finite.
 // * Safety: with a path and a state that is older than state_timeout, safe_command() gives
 //   u_v = v_d clamped into the box, u_w = 0 (wings level, hold heading), flagged safe_mode.
@@ -34,6 +35,7 @@
 #include "curvetrack_msgs/Policy.h"
 #include "curvetrack_msgs/TrackingStatus.h"
 #include "curvetrack_msgs/VehicleState.h"
+#include "learning/irl_sampler.hpp"
 #include "learning/policy_file.hpp"
 #include "path/vtp.hpp"
 
@@ -157,18 +159,8 @@ class OnboardController {
   curvetrack_msgs::msg::VehicleState last_state_;
   bool safe_mode_ = false;
 
-  // IRL interval
-  bool interval_open_ = false;
-  std::int64_t interval_start_ns_ = 0;
-  std::int64_t next_interval_ns_ = 0;
-  bool have_next_interval_ = false;
-  Eigen::Vector3d interval_e_start_ = Eigen::Vector3d::Zero();
-  double rho_ = 0.0;
-  std::uint32_t interval_version_ = 0;
-  std::uint32_t interval_episode_ = 0;
-  std::int64_t prev_ns_ = 0;
-  double prev_E_ = 0.0;
-  double prev_U_ = 0.0;
+  // IRL samples: the one integrator of rho (learning/irl_sampler.hpp), shared with the offline trainer.
+  learning::IrlSampler sampler_;
   std::uint64_t sequence_ = 0;
 
   ControllerCounters counters_;

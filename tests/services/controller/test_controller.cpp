@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 
-#include "controller/controller.hpp"
 #include "control/frenet.hpp"
+#include "control/irl_controller.hpp"
+#include "controller/controller.hpp"
+#include "learning/closed_loop.hpp"
 #include "model/kinematic_model.hpp"
 #include "path/path_file.hpp"
 #include "time/time_point.hpp"
@@ -404,6 +406,58 @@ TEST(OnboardController, IrlSamplesIntegrateTheCostAtTheControlRate)
   EXPECT_LE(samples[0].rho(), max_rate * 0.1 + 1e-9);
   EXPECT_GE(samples[0].rho(), min_rate * 0.1 - 1e-9);
   (void)manual;
+}
+
+TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
+{
+  // The controller (DDS samples) and the offline trainer (learning/closed_loop.cpp) integrate rho with
+  // the same class; flown on the same kinematic episode, they must give the same samples.
+  controller::ControllerParams p = params();
+  p.sample_interval = 0.1;
+  controller::OnboardController c(p);
+  ASSERT_EQ(c.set_path(path_message()), "");
+  const double s0 = 300.0, dt = 0.02, duration = 4.0;
+  const Eigen::Vector3d e0(10.0, -20.0, 0.5);
+  c.on_episode(episode(1, 0.0, s0));
+  const path::Path path = training_path();
+  const control::VehiclePose start = control::pose_from_error(e0, path.at(s0));
+  model::KinematicModel model;
+  model::Pose pose{start.x, start.y, start.psi};
+  std::vector<msg::IrlSample> onboard;
+  for (int k = 0; k * dt <= duration + 1e-9; ++k) {
+    auto out = c.on_state(state(k * dt, pose.x, pose.y, pose.psi));
+    ASSERT_TRUE(out.has_value());
+    if (out->sample) onboard.push_back(*out->sample);
+    pose = model.step(pose, out->command.u_v(), out->command.u_w(), dt);
+  }
+
+  control::CriticPolicy cp;
+  cp.basis = c.policy()->basis;
+  cp.weights = c.policy()->weights;
+  cp.cost = c.policy()->cost;
+  cp.box = InputBox{};
+  control::IrlController law(cp);
+  learning::EpisodeSettings st;
+  st.dt = dt;
+  st.duration = duration;
+  st.v_d = path::load_path_file(kTrainingPath).v_d;
+  st.s0 = s0;
+  st.e0 = e0;
+  st.cost = cp.cost;
+  st.sample_interval = 0.1;
+  const learning::EpisodeResult offline = learning::EpisodeRunner(path).run(law, st);
+
+  ASSERT_EQ(onboard.size(), 40u);  // 4 s, T = 0.1 s back to back
+  ASSERT_EQ(offline.samples.size(), onboard.size());
+  for (std::size_t i = 0; i < onboard.size(); ++i) {
+    const learning::IrlSample& o = offline.samples[i];
+    EXPECT_NEAR(onboard[i].rho(), o.rho, 1e-9 * (1.0 + std::abs(o.rho))) << i;
+    EXPECT_NEAR(onboard[i].interval(), o.interval, 1e-12) << i;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(onboard[i].e_start()[j], o.e_start[j], 1e-9) << i << " " << j;
+      EXPECT_NEAR(onboard[i].e_end()[j], o.e_end[j], 1e-9) << i << " " << j;
+    }
+  }
 }
 
 TEST(OnboardController, PolicySwitchDropsTheOpenInterval)
