@@ -4,12 +4,12 @@
 # as the paper experiment flies). Ends when the sim reaches `duration` (exit_with), or when the
 # vehicle crashes; the last lines are the sim's flight summary.
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml                 # irl, the shipped policy
-#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml kind:=plos      # or nlgl, bs
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml kind:=plos      # or nlgl, bs, npfg
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml policy:=my_policy.yaml duration:=60
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml record:=run.mcap  # recorded from step 0
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml --help          # the arguments
 arguments:
-  kind: {default: irl, choices: [irl, plos, nlgl, bs], doc: "controller law"}
+  kind: {default: irl, choices: [irl, plos, nlgl, bs, npfg], doc: "controller law"}
   policy: {default: "$(repo)/deploy/policies/default.yaml", doc: "kind irl: the policy flown (\"\" = the LQR initial policy)"}
   duration: {default: 120.0, doc: "sim seconds to fly"}
   heading_source: {default: heading, choices: [heading, course], doc: "angle of the tracking error (course: ground velocity, for wind)"}

@@ -12,7 +12,7 @@
 #   deploy/curvetrack-launch deploy/launch/split_flight.yaml --help               # the arguments
 # split_flight_discovery_server.yaml: the same with the Fast DDS Discovery Server on the ground.
 arguments:
-  kind: {default: irl, choices: [irl, plos, nlgl, bs], doc: "controller law (learn:=false)"}
+  kind: {default: irl, choices: [irl, plos, nlgl, bs, npfg], doc: "controller law (learn:=false)"}
   policy: {default: "$(repo)/deploy/policies/default.yaml", doc: "kind irl: the policy flown (\"\" = the LQR initial policy)"}
   duration: {default: 120.0, doc: "sim seconds to fly (learn:=false)"}
   record: {default: "", doc: "an MCAP file the ground recorder writes (relative: to the working directory); the sim waits for it"}

@@ -10,7 +10,7 @@
 #   deploy/curvetrack-launch deploy/launch/split_flight_discovery_server.yaml record:=run.mcap
 #   deploy/curvetrack-launch deploy/launch/split_flight_discovery_server.yaml --help
 arguments:
-  kind: {default: irl, choices: [irl, plos, nlgl, bs], doc: "controller law (learn:=false)"}
+  kind: {default: irl, choices: [irl, plos, nlgl, bs, npfg], doc: "controller law (learn:=false)"}
   policy: {default: "$(repo)/deploy/policies/default.yaml", doc: "kind irl: the policy flown (\"\" = the LQR initial policy)"}
   duration: {default: 120.0, doc: "sim seconds to fly (learn:=false)"}
   record: {default: "", doc: "an MCAP file the ground recorder writes (relative: to the working directory); the sim waits for it"}

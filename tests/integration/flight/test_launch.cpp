@@ -268,8 +268,8 @@ TEST(Launch, TheExampleFlightFliesEveryKindAndEndsWithItsSummary)
   for (const char* exe : {"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim"})
     if (::access(bin(exe).c_str(), X_OK) != 0) GTEST_SKIP() << exe << " is not built";
   const std::string example = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/launch/fly_fixed_wing.yaml";
-  const std::vector<std::vector<std::string>> overrides{{},           {"kind:=plos"}, {"kind:=nlgl"},
-                                                        {"kind:=bs"}, {"policy:="},   {"heading_source:=course"}};
+  const std::vector<std::vector<std::string>> overrides{
+      {}, {"kind:=plos"}, {"kind:=nlgl"}, {"kind:=bs"}, {"kind:=npfg"}, {"policy:="}, {"heading_source:=course"}};
   const std::regex summary(
       R"(\[launch\] summary \(sim\): /uav1: 150 steps \(3\.0 s\), y_e RMSE [0-9.]+ m \([0-9.a-z/ ]+ after 20 s\), )"
       R"(min z [0-9.]+ m, 0 commands outside the box, not crashed\n$)");
