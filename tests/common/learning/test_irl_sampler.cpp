@@ -50,7 +50,8 @@ TEST(IrlSampler, IntegratesTheTrapezoidOfEAndTheHeldUOverEachInterval)
     const double expected = 2.0 * 0.1 + 5.0 * (t1 * t1 - t0 * t0) + 0.5 * 0.1;
     EXPECT_NEAR(samples[i].sample.rho, expected, 1e-12) << i;
     EXPECT_NEAR(samples[i].sample.interval, 0.1, 1e-12);
-    EXPECT_EQ(samples[i].sample.e_start.x(), 5.0 * static_cast<double>(i));  // back to back: it starts where the last ended
+    EXPECT_EQ(samples[i].sample.e_start.x(),
+              5.0 * static_cast<double>(i));  // back to back: it starts where the last ended
     EXPECT_EQ(samples[i].sample.e_end.x(), 5.0 * static_cast<double>(i + 1));
     EXPECT_EQ(samples[i].episode, 1u);
   }
@@ -73,8 +74,8 @@ TEST(IrlSampler, AGapAVersionOrAnEpisodeChangeDropsTheOpenIntervalAndOpensTheNex
   const Eigen::Vector3d e = Eigen::Vector3d::Zero();
   EXPECT_FALSE(s.step(0, e, 1, 0, 0, 1).dropped);
   EXPECT_FALSE(s.step(20 * kMs, e, 1, 0, 0, 1).dropped);
-  EXPECT_TRUE(s.step(90 * kMs, e, 1, 0, 0, 1).dropped);  // 70 ms gap > 50 ms
-  EXPECT_TRUE(s.interval_open());                        // the next one opened at 90 ms
+  EXPECT_TRUE(s.step(90 * kMs, e, 1, 0, 0, 1).dropped);   // 70 ms gap > 50 ms
+  EXPECT_TRUE(s.interval_open());                         // the next one opened at 90 ms
   EXPECT_TRUE(s.step(110 * kMs, e, 1, 0, 7, 1).dropped);  // another version
   EXPECT_TRUE(s.step(130 * kMs, e, 1, 0, 7, 2).dropped);  // another episode
   EXPECT_TRUE(s.step(130 * kMs, e, 1, 0, 7, 2).dropped);  // time did not advance
