@@ -29,7 +29,7 @@ struct PlosParams {
 class PlosController final : public Controller {
  public:
   PlosController(PlosParams params, InputBox box);
-  std::string kind() const override { return "plos"; }
+  ControllerKind kind() const override { return ControllerKind::kPlos; }
   const InputBox& box() const override { return box_; }
   void reset() override { has_hint_ = false; }
   ControlCommand compute(const ControlContext& context) override;
@@ -56,7 +56,7 @@ struct NlglParams {
 class NlglController final : public Controller {
  public:
   NlglController(NlglParams params, InputBox box);
-  std::string kind() const override { return "nlgl"; }
+  ControllerKind kind() const override { return ControllerKind::kNlgl; }
   const InputBox& box() const override { return box_; }
   void reset() override { has_hint_ = false; }
   ControlCommand compute(const ControlContext& context) override;
@@ -81,7 +81,7 @@ struct BacksteppingParams {
 class BacksteppingController final : public Controller {
  public:
   BacksteppingController(BacksteppingParams params, InputBox box);
-  std::string kind() const override { return "bs"; }
+  ControllerKind kind() const override { return ControllerKind::kBs; }
   const InputBox& box() const override { return box_; }
   ControlCommand compute(const ControlContext& context) override;
 
@@ -103,7 +103,7 @@ struct NpfgControllerParams {
 class NpfgController final : public Controller {
  public:
   NpfgController(NpfgControllerParams params, InputBox box);
-  std::string kind() const override { return "npfg"; }
+  ControllerKind kind() const override { return ControllerKind::kNpfg; }
   const InputBox& box() const override { return box_; }
   void reset() override { has_hint_ = false; }
   ControlCommand compute(const ControlContext& context) override;

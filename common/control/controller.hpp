@@ -32,10 +32,13 @@ struct ControlCommand {
   Eigen::Vector2d u_tilde = Eigen::Vector2d::Zero();  // (u_v, u_w) - u_bar
 };
 
+// The laws, parsed once from their names (control/controller_factory.hpp: parse_controller_kind, to_string).
+enum class ControllerKind { kIrl, kPlos, kNlgl, kBs, kNpfg };
+
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual std::string kind() const = 0;  // "irl", "plos", "nlgl", "bs", "npfg"
+  virtual ControllerKind kind() const = 0;
   virtual const InputBox& box() const = 0;
   // Forget internal state (look-ahead hints) before a new episode.
   virtual void reset() {}

@@ -11,8 +11,6 @@
 
 namespace curvetrack::control {
 
-enum class ControllerKind { kIrl, kPlos, kNlgl, kBs, kNpfg };
-
 // "irl" | "plos" | "nlgl" | "bs" | "npfg"; throws std::invalid_argument naming the known kinds.
 ControllerKind parse_controller_kind(const std::string& name);
 const char* to_string(ControllerKind kind);

@@ -30,7 +30,7 @@ struct CriticPolicy {
 class IrlController final : public Controller {
  public:
   explicit IrlController(CriticPolicy policy);
-  std::string kind() const override { return "irl"; }
+  ControllerKind kind() const override { return ControllerKind::kIrl; }
   const InputBox& box() const override { return policy_.box; }
   ControlCommand compute(const ControlContext& context) override;
   const CriticPolicy& policy() const { return policy_; }

@@ -69,9 +69,15 @@ struct ChosenController {
 ChosenController choose_controller(const Options& o, const std::string& default_kind)
 {
   ChosenController c;
-  const std::string kind = o.text("controller", default_kind);
+  const std::string name = o.text("controller", default_kind);
+  control::ControllerKind kind{};
+  try {
+    kind = control::parse_controller_kind(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--controller: ") + e.what());
+  }
   const bool has_policy = o.has("policy"), has_weights = o.has("weights");
-  if (kind == "irl") {
+  if (kind == control::ControllerKind::kIrl) {
     if (has_policy == has_weights) throw UsageError("--controller irl needs exactly one of --policy FILE or --weights w1,...,wn");
     control::CriticPolicy policy;
     if (has_policy) {
@@ -99,13 +105,11 @@ ChosenController choose_controller(const Options& o, const std::string& default_
     policy.box = box_option(o, policy.box);
     c.cost = policy.cost;
     c.controller = std::make_unique<control::IrlController>(policy);
-  } else if (kind == "plos" || kind == "nlgl" || kind == "bs") {
+  } else {
     if (has_policy || has_weights || o.has("basis") || o.has("basis-params")) throw UsageError("--policy/--weights/--basis only go with --controller irl");
     c.box_source = o.has("box") ? "--box" : "the default, Table 1";
     c.controller = control::make_baseline(kind, box_option(o, InputBox{}));
-    c.description = kind + " (default gains)";
-  } else {
-    throw UsageError("--controller: expected irl, plos, nlgl or bs, got '" + kind + "'");
+    c.description = name + " (default gains)";
   }
   return c;
 }
@@ -171,7 +175,8 @@ std::string usage()
          "        [--weights w1,...,wn [--basis NAME] [--basis-params p1,...] | --policy FILE]\n"
          "        [--e0 XE,YE,PSIE] [--s0 S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--duration T] --out run.csv\n"
          "  curvetrack-offline train --config FILE [--out POLICY.yaml]\n"
-         "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs] [--policy FILE | --weights ... "
+         "  curvetrack-offline evaluate --path FILE [--controller irl|plos|nlgl|bs|npfg] [--policy FILE | --weights "
+         "... "
          "[--basis NAME]]\n"
          "        [--starts N] [--seed S] [--vd V] [--box VMIN,VMAX,WMAX] [--dt DT] [--cost-q Q1,Q2,Q3] [--cost-r "
          "R1,R2]\n"
@@ -327,7 +332,7 @@ int run_evaluate(const Options& o, std::ostream& out)
   ts.cost = c.cost;
   // J measured with another cost than the controller's own (two policies learnt for different
   // costs compared on one yardstick); the controller still flies its own.
-  std::string cost_source = c.controller->kind() == "irl" ? "the policy's own" : "Table 1";
+  std::string cost_source = c.controller->kind() == control::ControllerKind::kIrl ? "the policy's own" : "Table 1";
   if (o.has("cost-q")) {
     const std::vector<double> q = o.numbers("cost-q", 3);
     ts.cost.Q = Eigen::Vector3d(q[0], q[1], q[2]).asDiagonal();

@@ -32,7 +32,7 @@ TEST(Baselines, OnThePathAtTheVtpEachCommandsTheFeedForward)
     const ControlCommand cmd = c->compute(on_path_context(p, 700.0));
     EXPECT_NEAR(cmd.u_v, 19.0, 1e-6) << kind;
     EXPECT_NEAR(cmd.u_w, 0.0, 1e-6) << kind;
-    EXPECT_EQ(c->kind(), kind);
+    EXPECT_EQ(to_string(c->kind()), kind);
   }
 }
 

@@ -62,7 +62,7 @@ TEST(OfflineEpisode, WritesTheExactCsvHeaderAndOneRowPerStep)
 
 TEST(OfflineEpisode, FliesEveryBaselineAndAPolicyFile)
 {
-  for (const std::string c : {"plos", "nlgl", "bs"}) {
+  for (const std::string c : {"plos", "nlgl", "bs", "npfg"}) {
     const CliRun r = run({"episode", "--path", kTrainingPath, "--controller", c, "--e0", "0,30,1", "--s0", "500", "--duration", "1", "--out", temp(c + ".csv")});
     EXPECT_EQ(r.code, 0) << c << ": " << r.err;
   }
