@@ -25,15 +25,16 @@
 namespace curvetrack::learning {
 
 struct IrlSamplerParams {
-  std::int64_t interval_ns = 100'000'000;        // T
-  std::int64_t spacing_ns = 0;                   // between interval starts; <= T: back to back
-  std::int64_t max_step_gap_ns = std::numeric_limits<std::int64_t>::max();  // a longer gap between two steps drops the interval
+  std::int64_t interval_ns = 100'000'000;  // T
+  std::int64_t spacing_ns = 0;             // between interval starts; <= T: back to back
+  std::int64_t max_step_gap_ns =
+      std::numeric_limits<std::int64_t>::max();  // a longer gap between two steps drops the interval
 
   void validate() const;  // throws std::invalid_argument: T <= 0, spacing < 0, gap <= 0
 };
 
 struct ClosedInterval {
-  IrlSample sample;            // policy_version: the version that flew it; interval: its actual length [s]
+  IrlSample sample;  // policy_version: the version that flew it; interval: its actual length [s]
   std::uint32_t episode = 0;
 };
 
@@ -59,14 +60,14 @@ class IrlSampler {
  private:
   IrlSamplerParams params_;
   bool open_ = false;
-  bool have_schedule_ = false;       // next_start_ns_ holds
+  bool have_schedule_ = false;  // next_start_ns_ holds
   std::int64_t next_start_ns_ = 0;
   std::int64_t start_ns_ = 0;
   Eigen::Vector3d start_error_ = Eigen::Vector3d::Zero();
   double rho_ = 0.0;
   std::uint32_t version_ = 0;
   std::uint32_t episode_ = 0;
-  std::int64_t previous_ns_ = 0;     // the last step (valid while an interval is open)
+  std::int64_t previous_ns_ = 0;  // the last step (valid while an interval is open)
   double previous_state_cost_ = 0.0;
   double previous_input_cost_ = 0.0;
 };

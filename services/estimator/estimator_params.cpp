@@ -32,11 +32,13 @@ void for_each_ekf_double(estimation::EkfParams& e, Fn&& fn)
 
 config::Schema EstimatorParams::schema()
 {
+  const EstimatorParams defaults;
   config::Schema s("estimator", "EKF over GNSS, IMU and airspeed; publishes `state` with covariance and status.");
   s.add_string("publish_mode", "rate", "rate: at publish_rate; clock: once per /clock step (lockstep)")
       .one_of({"rate", "clock"});
-  s.add_double("publish_rate", 50.0, "Hz", "state rate in publish_mode rate").range(0.1, 1000.0);
-  s.add_bool("reset_on_episode", true, "restart the filter when the sim announces an episode (sim/episode)");
+  s.add_double("publish_rate", defaults.publish_rate, "Hz", "state rate in publish_mode rate").range(0.1, 1000.0);
+  s.add_bool("reset_on_episode", defaults.reset_on_episode,
+             "restart the filter when the sim announces an episode (sim/episode)");
   estimation::EkfParams d;
   for_each_ekf_double(d, [&](const char* key, double& v, const char* unit, const char* doc) {
     s.add_double(key, v, unit, doc).min(0.0);

@@ -17,20 +17,22 @@ std::string describe_origin(const config::ParameterSet& p, const std::string& ke
 
 config::Schema MissionPlannerParams::schema()
 {
+  const MissionPlannerParams d;
   config::Schema s("planner", "Validates a mission (path file + input box) and publishes mission/path latched.");
   s.add_string("path_file", "", "path file (deploy/paths/*.yaml); relative to the params file that sets it");
-  s.add_double("v_d", 0.0, "m/s", "VTP speed; 0 = the path file's v_d").min(0.0);
-  s.add_double("box.v_min", 14.0, "m/s", "lowest airspeed command").greater_than(0.0);
-  s.add_double("box.v_max", 24.0, "m/s", "highest airspeed command").greater_than(0.0);
-  s.add_double("box.w_max", 0.6, "rad/s", "heading-rate command limit |u_w| <= w_max").greater_than(0.0);
-  s.add_double("fixed_wing.airspeed_min", 0.0, "m/s",
+  s.add_double("v_d", d.v_d, "m/s", "VTP speed; 0 = the path file's v_d").min(0.0);
+  s.add_double("box.v_min", d.box.v_min, "m/s", "lowest airspeed command").greater_than(0.0);
+  s.add_double("box.v_max", d.box.v_max, "m/s", "highest airspeed command").greater_than(0.0);
+  s.add_double("box.w_max", d.box.w_max, "rad/s", "heading-rate command limit |u_w| <= w_max").greater_than(0.0);
+  s.add_double("fixed_wing.airspeed_min", d.airframe.airspeed_min, "m/s",
                "the airframe's lowest holdable airspeed, as the sim's key (share deploy/params/airframe_hil.yaml); "
                "a box below it is refused; 0 = unknown")
       .min(0.0);
-  s.add_double("fixed_wing.airspeed_max", 0.0, "m/s",
+  s.add_double("fixed_wing.airspeed_max", d.airframe.airspeed_max, "m/s",
                "the airframe's highest holdable airspeed (as the sim's key); 0 = unknown")
       .min(0.0);
-  s.add_double("sample_spacing", 5.0, "m", "arc length between the path samples published for tools").range(0.1, 1000.0);
+  s.add_double("sample_spacing", d.sample_spacing, "m", "arc length between the path samples published for tools")
+      .range(0.1, 1000.0);
   return s;
 }
 

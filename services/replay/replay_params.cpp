@@ -9,17 +9,20 @@ namespace curvetrack::replay {
 
 config::Schema ReplayParams::schema()
 {
+  const ReplayParams d;
   config::Schema s("replay",
                    "Republishes an MCAP recording over DDS with its original timing (scaled by rate), or as fast as "
                    "possible; payloads go out byte for byte with the recorded type and QoS.");
-  s.add_double("rate", 1.0, "1", "speed factor: 1 = original timing, 2 = twice as fast, 0 = as fast as possible").min(0.0);
+  s.add_double("rate", d.rate, "1", "speed factor: 1 = original timing, 2 = twice as fast, 0 = as fast as possible")
+      .min(0.0);
   s.add_string_list("namespaces", {}, "replay only topics under these namespaces ('/' = root-level topics); [] = all");
   s.add_string_list("allow", {}, "replay only topics matching one of these patterns (* and ?); [] = all");
   s.add_string_list("deny", {}, "never replay topics matching these patterns");
-  s.add_int("wait_subscribers", 0, "1", "before starting, wait until every replayed topic has this many subscribers")
+  s.add_int("wait_subscribers", d.wait_subscribers, "1",
+            "before starting, wait until every replayed topic has this many subscribers")
       .range(0, 1000);
-  s.add_double("wait_timeout", 10.0, "s", "how long to wait for the subscribers").greater_than(0.0);
-  s.add_bool("stay", false, "after the last message, keep publishing latched topics until SIGINT");
+  s.add_double("wait_timeout", d.wait_timeout, "s", "how long to wait for the subscribers").greater_than(0.0);
+  s.add_bool("stay", d.stay, "after the last message, keep publishing latched topics until SIGINT");
   return s;
 }
 

@@ -46,25 +46,33 @@ config::Schema SimParams::schema()
       .one_of({"kinematic", "fixed_wing"});
   s.add_double("dt", d.dt, "s", "sim step (command zero-order hold)").greater_than(0.0).max(1.0);
   s.add_string_list("vehicles", {}, "vehicle namespaces, e.g. [/uav1, /uav2]; empty: the node's namespace");
-  s.add_int("seed", 1, "", "seed of gusts and sensor noise (lockstep runs are a function of it)").min(0);
-  s.add_int("max_steps", 0, "", "stop after this many steps (0: never)").min(0);
-  s.add_double("duration", 0.0, "s", "stop at this sim time (0: never)").min(0.0);
+  s.add_int("seed", static_cast<std::int64_t>(d.seed), "",
+            "seed of gusts and sensor noise (lockstep runs are a function of it)")
+      .min(0);
+  s.add_int("max_steps", static_cast<std::int64_t>(d.max_steps), "", "stop after this many steps (0: never)").min(0);
+  s.add_double("duration", d.duration, "s", "stop at this sim time (0: never)").min(0.0);
   s.add_double("lockstep_timeout", d.lockstep_timeout, "s", "wall time to wait for a step's command").greater_than(0.0);
   s.add_double("startup_timeout", d.startup_timeout, "s",
                "lockstep: wall time to wait for each vehicle's command publisher (and sensor/state readers)")
       .min(0.0);
-  s.add_double("realtime_factor", 1.0, "", "realtime: sim seconds per wall second").greater_than(0.0).max(1000.0);
-  s.add_bool("publish_state", false, "publish a perfect VehicleState on `state` from truth (no estimator)");
-  s.add_bool("wait_for_truth_reader", false, "lockstep: before the first step also wait for a sim/truth reader (recorders, tests)");
-  s.add_bool("publish_sensors", true, "publish sensors/gnss, sensors/imu, sensors/airspeed");
-  s.add_double_list("initial_poses", {0.0, 0.0, 0.0, 19.0}, "m, m, rad, m/s",
-                    "start pose (x, y, psi, airspeed) for every vehicle, or 4 numbers per vehicle")
+  s.add_double("realtime_factor", d.realtime_factor, "", "realtime: sim seconds per wall second")
+      .greater_than(0.0)
+      .max(1000.0);
+  s.add_bool("publish_state", d.publish_state, "publish a perfect VehicleState on `state` from truth (no estimator)");
+  s.add_bool("wait_for_truth_reader", d.wait_for_truth_reader,
+             "lockstep: before the first step also wait for a sim/truth reader (recorders, tests)");
+  s.add_bool("publish_sensors", d.publish_sensors, "publish sensors/gnss, sensors/imu, sensors/airspeed");
+  s.add_double_list("initial_poses",
+                    {d.initial_poses[0].x, d.initial_poses[0].y, d.initial_poses[0].psi, d.initial_poses[0].airspeed},
+                    "m, m, rad, m/s", "start pose (x, y, psi, airspeed) for every vehicle, or 4 numbers per vehicle")
       .min_size(4);
   s.add_double("altitude", d.altitude, "m", "flight altitude (held by the fixed wing's autopilot)").range(0.0, 10000.0);
   s.add_double("box.v_min", d.box.v_min, "m/s", "actuator box: lowest airspeed command").greater_than(0.0);
   s.add_double("box.v_max", d.box.v_max, "m/s", "actuator box: highest airspeed command").greater_than(0.0);
   s.add_double("box.w_max", d.box.w_max, "rad/s", "actuator box: |heading-rate command| limit").greater_than(0.0);
-  s.add_double_list("wind.steady", {0.0, 0.0}, "m/s", "steady wind (east, north)").size(2).range(-40.0, 40.0);
+  s.add_double_list("wind.steady", {d.steady_wind.x(), d.steady_wind.y()}, "m/s", "steady wind (east, north)")
+      .size(2)
+      .range(-40.0, 40.0);
   s.add_string("wind.gusts", "none", "Dryden gusts (low-altitude sets of Beard & McLain Table 4.1)")
       .one_of({"none", "light", "moderate"});
   s.add_double("kinematic.heading_rate_lag", d.heading_rate_lag, "s",
@@ -99,7 +107,7 @@ config::Schema SimParams::schema()
        "a vehicle at or below this altitude has crashed: it stops, sim/truth says so, diagnostics ERROR (ground: 0)")
       .range(-1000.0, 10000.0);
   s.add_bool("stop_when_all_crashed", d.stop_when_all_crashed, "end the run once every vehicle has crashed");
-  s.add_string("wait_for_recorder", "",
+  s.add_string("wait_for_recorder", d.wait_for_recorder,
                "lockstep: before step 0 also wait until this node (e.g. recorder) has a reader on every topic of the "
                "loop it records (sim/truth at least); \"\" = do not wait");
   s.add_string_list(
@@ -107,7 +115,7 @@ config::Schema SimParams::schema()
       "with wait_for_recorder: the topics (relative to each vehicle's namespace) it must read before step 0");
   s.add_double("map_radius", d.map_radius, "m", "resets with |x| or |y| beyond this are refused").greater_than(0.0);
   s.add_double("max_wind", d.max_wind, "m/s", "SET_WIND beyond this speed is refused").greater_than(0.0);
-  s.add_string("summary_file", "", "also write the run summary (YAML) to this file");
+  s.add_string("summary_file", d.summary_file, "also write the run summary (YAML) to this file");
   return s;
 }
 
