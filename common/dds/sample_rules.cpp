@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "time/time_point.hpp"
 
 namespace curvetrack::dds {
 
@@ -20,12 +23,14 @@ std::string number_text(double v)
 // Applies rules in order and keeps the first that is broken.
 class Rules {
  public:
-  // |v| <= limit. NaN and inf pass: they are the services' check (each checks the fields it
-  // uses and counts them its own way, e.g. rejected_policies "non-finite weight").
+  // A finite v with |v| <= limit. NaN and inf are refused here too, so that no field reaches a
+  // service unchecked (one that no service reads would otherwise pass through unseen).
   Rules& within(const std::string& field, double v, double limit, const char* unit = "")
   {
-    if (problem_ || !std::isfinite(v)) return *this;
-    if (std::fabs(v) > limit)
+    if (problem_) return *this;
+    if (!std::isfinite(v))
+      fail(field, "non-finite value " + number_text(v));
+    else if (std::fabs(v) > limit)
       fail(field, number_text(v) + " is beyond +-" + number_text(limit) + (*unit ? std::string(" ") + unit : ""));
     return *this;
   }
@@ -34,6 +39,11 @@ class Rules {
   Rules& angle(const std::string& field, double v) { return within(field, v, lim::kAngle, "rad"); }
   Rules& rate(const std::string& field, double v) { return within(field, v, lim::kRate, "rad/s"); }
   Rules& magnitude(const std::string& field, double v) { return within(field, v, lim::kMagnitude); }
+  // A condition number: a magnitude, or +inf for a singular matrix (what the learner reports then).
+  Rules& condition(const std::string& field, double v)
+  {
+    return v == std::numeric_limits<double>::infinity() ? *this : magnitude(field, v);
+  }
 
   // A code of the IDL: 0..highest (the *_Constants of its type).
   Rules& code(const std::string& field, unsigned v, unsigned highest)
@@ -55,7 +65,16 @@ class Rules {
            std::to_string(s.size()) + " bytes, more than the " + std::to_string(lim::kStringLength) + " allowed");
     return *this;
   }
-  Rules& header(const msg::Header& h) { return text("header.frame_id", h.frame_id()); }
+  // A usable time: nanosec < 1e9 and sec >= 0 (time::stamp_problem), so that time::from_idl can
+  // convert it.
+  Rules& stamp(const std::string& field, const builtin_interfaces::msg::Time& t)
+  {
+    if (problem_) return *this;
+    std::string why = time::idl_stamp_problem(t);
+    if (!why.empty()) fail(field, std::move(why));
+    return *this;
+  }
+  Rules& header(const msg::Header& h) { return stamp("header.stamp", h.stamp()).text("header.frame_id", h.frame_id()); }
 
   // check(rules, element) for each element, with field names relative to the element ("" for a
   // number, "x" for a member); the element's index goes into the name only if a rule breaks, so a
@@ -95,12 +114,21 @@ std::optional<SampleProblem> sample_problem(const msg::Airspeed& m)
   return r.result();
 }
 
-std::optional<SampleProblem> sample_problem(const msg::Clock&) { return std::nullopt; }
+std::optional<SampleProblem> sample_problem(const msg::Clock& m)
+{
+  Rules r;
+  r.stamp("clock", m.clock());
+  return r.result();
+}
 
 std::optional<SampleProblem> sample_problem(const msg::ControlCommand& m)
 {
   Rules r;
-  r.header(m.header()).speed("u_v", m.u_v()).rate("u_w", m.u_w()).text("controller", m.controller());
+  r.header(m.header())
+      .stamp("state_stamp", m.state_stamp())
+      .speed("u_v", m.u_v())
+      .rate("u_w", m.u_w())
+      .text("controller", m.controller());
   return r.result();
 }
 
@@ -180,7 +208,7 @@ std::optional<SampleProblem> sample_problem(const msg::LearnerStatus& m)
   r.header(m.header())
       .text("phase", m.phase())
       .magnitude("delta_w", m.delta_w())
-      .magnitude("condition_number", m.condition_number())
+      .condition("condition_number", m.condition_number())
       .magnitude("eta", m.eta());
   return r.result();
 }

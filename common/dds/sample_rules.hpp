@@ -4,8 +4,9 @@
 // as rejected on its topic (rejected_samples:<topic> in the service's diagnostics), with the
 // field and the rule logged once. The limits are far outside anything a flight produces and far
 // inside what breaks arithmetic (1e300 squared is inf): what passes can be computed with.
-// Stamps and non-finite numbers (NaN, inf) are the services' own checks (dds::accept_stamp,
-// time::stamp_problem; each service checks the fields it uses, with its own counters and reasons).
+// Non-finite numbers (NaN, inf) are refused in every field, and so are unusable stamps
+// (time::stamp_problem) in every Time field; the services' own checks (dds::accept_stamp, ...)
+// stay for what they refuse beyond these rules.
 #pragma once
 
 #include <cstddef>

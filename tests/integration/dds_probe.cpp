@@ -3,6 +3,11 @@
 //
 //   curvetrack-dds-probe talk   [options]   publish samples of the chosen types
 //   curvetrack-dds-probe listen [options]   receive them and compare field for field
+//   curvetrack-dds-probe fuzz   [options]   publish malformed samples (tests/support/hostile_samples.hpp)
+//                                           --target TYPE:TOPIC[:READERS] (repeatable): --count samples
+//                                           of TYPE on TOPIC, once READERS readers (default 1) matched;
+//                                           one target after the other. Prints, per target,
+//                                           "fuzzed TYPE TOPIC N defect=n ..." and exits 0.
 // Options: --types all|Name,Name  --qos sensor|reliable|latched|samples|durable  --seed N  --count N
 //          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
 //          --expect-incompatible  --stay
@@ -14,6 +19,7 @@
 //                     undefined status/kind/level code, 20000 waypoints/control points/weights)
 // Prints one line per event ("published Path 0", "equal Path 0", "incompatible Path RELIABILITY")
 // and exits 0 on success, 1 on a mismatch or timeout, 2 on bad arguments.
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -33,6 +39,7 @@
 #include "core/input_error.hpp"
 #include "dds/node.hpp"
 #include "dds/shutdown.hpp"
+#include "support/hostile_samples.hpp"
 #include "support/sample_messages.hpp"
 
 namespace dds = curvetrack::dds;
@@ -57,13 +64,19 @@ struct Options {
   std::string topic;
   long stamp_nanosec = -1;  // -1: as make_sample made it
   std::string absurd;       // "": as make_sample made it
+  struct Target {
+    std::string type, topic;
+    int readers = 1;
+  };
+  std::vector<Target> targets;  // fuzz
 };
 
 const char* const kUsage =
     "usage: curvetrack-dds-probe talk|listen [--types all|A,B] [--qos sensor|reliable|latched|samples|durable] "
     "[--seed N] [--count N] [--ns NS] [--wait-subscribers N] [--wait-publishers N] [--go-file FILE] [--timeout-ms N] "
     "[--expect-incompatible] [--stay] [--dds-profile FILE] [--topic NAME] [--stamp-nanosec N]\n"
-    "[--absurd position|code|oversized]\n";
+    "[--absurd position|code|oversized]\n"
+    "       curvetrack-dds-probe fuzz --target TYPE:TOPIC[:READERS] ... [--seed N] [--count N] [--timeout-ms N]\n";
 
 [[noreturn]] void usage_error(const std::string& why)
 {
@@ -81,7 +94,7 @@ Options parse(int argc, char** argv)
     }
   if (argc < 2) usage_error("missing mode");
   o.mode = argv[1];
-  if (o.mode != "talk" && o.mode != "listen") usage_error("unknown mode '" + o.mode + "'");
+  if (o.mode != "talk" && o.mode != "listen" && o.mode != "fuzz") usage_error("unknown mode '" + o.mode + "'");
   auto value = [&](int& i) -> std::string {
     if (i + 1 >= argc) usage_error(std::string(argv[i]) + " needs a value");
     return argv[++i];
@@ -120,7 +133,25 @@ Options parse(int argc, char** argv)
       o.stamp_nanosec = integer(i);
     else if (a == "--absurd")
       o.absurd = value(i);
-    else usage_error("unknown option '" + a + "'");
+    else if (a == "--target") {
+      const std::string t = value(i);
+      const std::size_t colon = t.find(':');
+      const std::size_t second = colon == std::string::npos ? colon : t.find(':', colon + 1);
+      if (colon == std::string::npos || colon == 0 || colon + 1 == t.size())
+        usage_error("--target needs TYPE:TOPIC[:READERS], got '" + t + "'");
+      Options::Target target{t.substr(0, colon),
+                             t.substr(colon + 1, second == std::string::npos ? std::string::npos : second - colon - 1),
+                             1};
+      if (second != std::string::npos) {
+        try {
+          target.readers = std::stoi(t.substr(second + 1));
+        } catch (const std::exception&) {
+          usage_error("--target " + t + ": READERS must be a number");
+        }
+      }
+      o.targets.push_back(target);
+    } else
+      usage_error("unknown option '" + a + "'");
   }
   if (o.qos != "sensor" && o.qos != "reliable" && o.qos != "latched" && o.qos != "samples" && o.qos != "durable")
     usage_error("--qos must be sensor, reliable, latched, samples or durable, got '" + o.qos + "'");
@@ -195,6 +226,55 @@ bool make_absurd(Msg& m, const std::string& what)
     }
   }
   return false;
+}
+
+// Malformed samples (tests/support/hostile_samples.hpp) for each target in turn, once its readers
+// matched. Every `kBatch` samples the writer waits (bounded) for its reliable readers to
+// acknowledge, so that a loaded machine receives most of them instead of the newest only.
+int fuzz(const Options& o, dds::Node& node)
+{
+  constexpr int kBatch = 500;
+  if (o.targets.empty()) usage_error("fuzz needs at least one --target");
+  for (const Options::Target& target : o.targets) {
+    bool known = false;
+    int rc = 0;
+    dds::for_each_message_type([&](auto tag) {
+      using Msg = typename decltype(tag)::type;
+      if (target.type != dds::MessageTraits<Msg>::kName) return;
+      known = true;
+      // Reliable and transient local: matches every reader preset (sensor, reliable, latched, samples).
+      auto pub = node.create_publisher<Msg>(target.topic, dds::QosPreset::reliable_durable(2 * kBatch));
+      if (!pub->wait_for_subscribers(static_cast<size_t>(target.readers), std::chrono::milliseconds(o.timeout_ms))) {
+        say("timeout waiting for " + std::to_string(target.readers) + " readers on " + pub->topic_name() + " (" +
+            std::to_string(pub->matched_count()) + " matched)");
+        rc = 1;
+        return;
+      }
+      std::array<unsigned, curvetrack::test::kDefects> defects{};
+      int failed = 0;
+      const auto began = std::chrono::steady_clock::now();
+      for (int k = 0; k < o.count && !dds::Shutdown::requested(); ++k) {
+        const auto sample = curvetrack::test::make_hostile_sample<Msg>(o.seed, static_cast<std::uint32_t>(k));
+        ++defects[static_cast<std::size_t>(sample.defect)];
+        if (!pub->publish(sample.msg)) ++failed;
+        if ((k + 1) % kBatch == 0) pub->wait_for_acknowledgments(std::chrono::milliseconds(5000));
+      }
+      pub->wait_for_acknowledgments(std::chrono::milliseconds(5000));
+      std::string line = "fuzzed " + target.type + " " + pub->topic_name() + " " + std::to_string(o.count - failed);
+      for (std::size_t d = 0; d < curvetrack::test::kDefects; ++d)
+        if (defects[d] > 0)
+          line += std::string(" ") + curvetrack::test::defect_name(static_cast<curvetrack::test::Defect>(d)) + "=" +
+                  std::to_string(defects[d]);
+      say(line + " in " +
+          std::to_string(
+              std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - began).count()) +
+          " ms");
+    });
+    if (!known) usage_error("--target " + target.type + ": no such type");
+    if (rc != 0) return rc;
+  }
+  say("done");
+  return 0;
 }
 
 bool wanted(const Options& o, const std::string& type) { return o.types.empty() || o.types.count(type) > 0; }
@@ -330,8 +410,11 @@ int main(int argc, char** argv)
   dds::Shutdown::install();
   const Options o = parse(argc, argv);
   try {
-    dds::Node node(dds::NodeOptions{o.mode == "talk" ? "talker" : "listener", o.ns, -1, o.profile});
-    const int rc = o.mode == "talk" ? talk(o, node) : listen(o, node);
+    dds::Node node(dds::NodeOptions{o.mode == "talk"   ? "talker"
+                                    : o.mode == "fuzz" ? "fuzzer"
+                                                       : "listener",
+                                    o.ns, -1, o.profile});
+    const int rc = o.mode == "talk" ? talk(o, node) : o.mode == "fuzz" ? fuzz(o, node) : listen(o, node);
     say("exiting");
     return rc;
   } catch (const curvetrack::InputError& e) {

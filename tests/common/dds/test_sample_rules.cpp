@@ -60,11 +60,15 @@ TEST(SampleRules, AbsurdNumbersAreRefusedNamingTheField)
   s = good_state();
   s.covariance()[48] = -2e12;
   EXPECT_EQ(problem(s), "covariance[48]: -2e+12 is beyond +-1e+12");
-  // NaN and inf are the services' check (the controller's rejected_states "not finite", ...).
+  // NaN and inf are refused in every field, including those no service reads.
   s = good_state();
   s.v(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(problem(s), "v: non-finite value inf");
   s.x(std::nan(""));
-  EXPECT_EQ(problem(s), "");
+  EXPECT_EQ(problem(s), "x: non-finite value nan");
+  s = good_state();
+  s.covariance()[3] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(problem(s), "covariance[3]: non-finite value -inf");
   s = good_state();
   s.x(sample_limits::kCoordinate);  // the limit itself passes
   EXPECT_EQ(problem(s), "");
@@ -87,6 +91,34 @@ TEST(SampleRules, AbsurdNumbersAreRefusedNamingTheField)
   msg::IrlSample irl;
   irl.e_end()[2] = 1e300;
   EXPECT_EQ(problem(irl), "e_end[2]: 1e+300 is beyond +-10000 rad");
+}
+
+TEST(SampleRules, UnusableStampsAreRefusedInEveryTimeField)
+{
+  msg::VehicleState s = good_state();
+  s.header().stamp().nanosec(1'000'000'000u);
+  EXPECT_EQ(problem(s), "header.stamp: nanosec 1000000000 is not below 1e9");
+  s.header().stamp().nanosec(0);
+  s.header().stamp().sec(-1);
+  EXPECT_EQ(problem(s), "header.stamp: sec -1 is before the epoch");
+  msg::ControlCommand c;
+  c.state_stamp().nanosec(2'000'000'000u);
+  EXPECT_EQ(problem(c), "state_stamp: nanosec 2000000000 is not below 1e9");
+  msg::Clock clock;
+  EXPECT_EQ(problem(clock), "");
+  clock.clock().sec(-5);
+  EXPECT_EQ(problem(clock), "clock: sec -5 is before the epoch");
+}
+
+TEST(SampleRules, AConditionNumberMayBeInfiniteButNotNan)
+{
+  msg::LearnerStatus st;
+  st.condition_number(std::numeric_limits<double>::infinity());  // a singular batch
+  EXPECT_EQ(problem(st), "");
+  st.condition_number(std::nan(""));
+  EXPECT_EQ(problem(st), "condition_number: non-finite value nan");
+  st.condition_number(1e300);
+  EXPECT_EQ(problem(st), "condition_number: 1e+300 is beyond +-1e+12");
 }
 
 TEST(SampleRules, CodesOutsideTheIdlConstantsAreRefused)

@@ -366,11 +366,20 @@ TEST(Flight, BadPoliciesAreRejectedAndCounted)
   pub->publish(policy(6, nan));
   pub->publish(policy(7, {1, 2, 3}));
   pub->publish(policy(3, good));
-  ASSERT_TRUE(obs.wait([&] { return obs.counter("controller", "rejected_policies") >= 3; }, 10s)) << ctrl->describe();
+  // The NaN weight is refused by the rules of the subscription (dds/sample_rules.hpp), the other
+  // two by the controller's own checks.
+  ASSERT_TRUE(obs.wait(
+      [&] {
+        return obs.counter("controller", "rejected_policies") >= 2 &&
+               obs.counter("controller", "rejected_samples:/uav1/learning/policy") >= 1;
+      },
+      10s))
+      << ctrl->describe();
   std::size_t before = 0;
   {
     std::lock_guard<std::mutex> lock(obs.mutex());
-    EXPECT_EQ(obs.counter("controller", "rejected_policies"), 3);
+    EXPECT_EQ(obs.counter("controller", "rejected_policies"), 2);
+    EXPECT_EQ(obs.counter("controller", "rejected_samples:/uav1/learning/policy"), 1);
     before = obs.commands_.size();
   }
   ASSERT_TRUE(obs.wait([&] { return obs.commands_.size() > before + 100; }, 10s));  // keeps flying
@@ -379,7 +388,9 @@ TEST(Flight, BadPoliciesAreRejectedAndCounted)
     EXPECT_EQ(obs.commands_.back().policy_version, 5u);
     EXPECT_FALSE(obs.commands_.back().safe);
   }
-  EXPECT_NE(ctrl->errors().find("non-finite"), std::string::npos) << ctrl->errors();
+  EXPECT_NE(ctrl->errors().find("/uav1/learning/policy sample rejected: weights[2]: non-finite value nan"),
+            std::string::npos)
+      << ctrl->errors();
   EXPECT_NE(ctrl->errors().find("wrong size"), std::string::npos) << ctrl->errors();
   EXPECT_NE(ctrl->errors().find("not newer"), std::string::npos) << ctrl->errors();
   stop(sim);

@@ -20,11 +20,11 @@ target_link_libraries(curvetrack-foreign-participant PRIVATE fastrtps fastcdr)
 
 curvetrack_add_gtest(test_integration_interop
   SOURCES test_hostile_samples.cpp test_foreign_participants.cpp test_cyclone.cpp
-  DEPS curvetrack_test_process
+  DEPS curvetrack_dds curvetrack_mcap curvetrack_test_process
   LABELS integration
-  TIMEOUT 240)
+  TIMEOUT 600)
 add_dependencies(test_integration_interop curvetrack-dds-probe curvetrack-controller curvetrack-planner curvetrack-topic
-                 curvetrack-foreign-participant)
+                 curvetrack-foreign-participant curvetrack-estimator curvetrack-learner curvetrack-sim curvetrack-recorder)
 
 # Cyclone DDS (Debian cyclonedds-dev, cyclonedds-tools; bootstrap installs them): a C participant
 # of another vendor that uses our topics under the ROS 2 type names (test_cyclone.cpp).

@@ -186,9 +186,13 @@ TEST(VehicleLockstep, BadSimCommandsAreRejectedAndCountedWhileTheSimKeepsSteppin
                                    {"--bad-sim-commands", "--clip-at-step", "10"});
   ASSERT_EQ(r.sim_rc, std::optional<int>(0)) << r.describe;
   EXPECT_EQ(summary_value(r.summary, "steps"), 150) << r.summary;
-  EXPECT_EQ(summary_value(r.summary, "rejected_sim_commands"), 4) << r.summary;
-  for (const char* why : {"non-finite field", "unknown vehicle", "reset off the map", "no path for a Frenet reset"})
+  // The NaN pose is refused by the rules of every subscription (dds/sample_rules.hpp) before the
+  // sim sees it; the other three by the sim's own checks.
+  EXPECT_EQ(summary_value(r.summary, "rejected_sim_commands"), 3) << r.summary;
+  for (const char* why : {"unknown vehicle", "reset off the map", "no path for a Frenet reset"})
     EXPECT_NE(r.summary.find(std::string("\"") + why + "\": 1"), std::string::npos) << why << "\n" << r.summary;
+  EXPECT_NE(r.describe.find("/uav1/sim/command sample rejected: x: non-finite value nan"), std::string::npos)
+      << r.describe;
   EXPECT_EQ(summary_value(r.summary, "clipped_commands"), 1) << r.summary;
   EXPECT_EQ(summary_value(r.summary, "resets"), 1) << r.summary;
   EXPECT_EQ(summary_value(r.summary, "episode"), 1) << r.summary;
@@ -272,7 +276,9 @@ TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
   const std::string out = commander.output();
   EXPECT_NE(out.find("sim diagnostics level 1"), std::string::npos) << "WARN after a clipped command\n" << out;
   EXPECT_TRUE(std::regex_search(out, std::regex(" clipped_commands=[1-9]"))) << out;
-  EXPECT_NE(out.find(" rejected_sim_commands=4"), std::string::npos) << out;
+  // The NaN pose is refused by the subscription's rules, the other three by the sim.
+  EXPECT_NE(out.find(" rejected_sim_commands=3"), std::string::npos) << out;
+  EXPECT_NE(out.find(" rejected_samples:/uav1/sim/command=1"), std::string::npos) << out;
   EXPECT_NE(out.find(" resets=1"), std::string::npos) << out;
   EXPECT_TRUE(std::regex_search(sim.output(), std::regex("clipped_commands: [1-9]"))) << sim.output();
 }
