@@ -6,7 +6,7 @@
 # curvetrack-report writes the metrics table and figures.
 #
 #   deploy/run-experiment.sh [--out DIR] [--quick] [--publish] [--wind E,N] [--seed N] [--no-flight-learning]
-#                            [--hosts netns]
+#                            [--hosts netns] [--fleet N]
 #
 #   --out DIR     output folder (default: build/experiments/paper-<UTC timestamp>)
 #   --quick       a short smoke version (few iterations, 40 s flights), under a minute
@@ -15,6 +15,7 @@
 #   --no-flight-learning  skip phases 3 and 4
 #   --hosts netns every flight split: the onboard loop on a vehicle host, the rest on a ground host,
 #                 network namespaces joined by a veth link (root; docs/deployment.md)
+#   --fleet N     phase 1's vehicles in the one lockstep sim (default 10; 1: one vehicle, the same policy)
 # Environment: CURVETRACK_BUILD_DIR (default build/), ROS_DOMAIN_ID (DDS domain, default 0).
 # Ctrl-C stops every service cleanly.
 set -euo pipefail
@@ -24,12 +25,12 @@ build_dir=${CURVETRACK_BUILD_DIR:-$root/build}
 args=("$@")
 for ((i = 0; i < ${#args[@]}; i++)); do
   case "${args[i]}" in
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     --quick|--publish|--no-flight-learning) ;;
-    --out|--policy|--bin-dir|--wind|--seed|--hosts)
+    --out|--policy|--bin-dir|--wind|--seed|--hosts|--fleet)
       if [ $((i + 1)) -ge ${#args[@]} ]; then echo "run-experiment.sh: ${args[i]} needs a value" >&2; exit 2; fi
       i=$((i + 1)) ;;
-    --out=*|--policy=*|--bin-dir=*|--wind=*|--seed=*|--hosts=*) ;;
+    --out=*|--policy=*|--bin-dir=*|--wind=*|--seed=*|--hosts=*|--fleet=*) ;;
     *) echo "run-experiment.sh: unknown option '${args[i]}' (see --help)" >&2; exit 2 ;;
   esac
 done

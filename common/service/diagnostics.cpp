@@ -11,13 +11,14 @@ static_assert(static_cast<std::uint8_t>(Level::kOk) == LevelCode::LEVEL_OK &&
               static_cast<std::uint8_t>(Level::kError) == LevelCode::LEVEL_ERROR &&
               static_cast<std::uint8_t>(Level::kStale) == LevelCode::LEVEL_STALE);
 
-Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period)
+Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period, const std::string& ns)
     : service_(std::move(service)),
-      node_name_(node.fully_qualified_name()),
+      node_name_(ns.empty() ? node.fully_qualified_name() : ns + "/" + node.name()),
       rejections_(node.rejections()),
       period_(period)
 {
-  pub_ = node.create_publisher<curvetrack_msgs::msg::Diagnostics>("diagnostics", dds::QosPreset::reliable(10));
+  pub_ = node.create_publisher<curvetrack_msgs::msg::Diagnostics>(ns.empty() ? "diagnostics" : ns + "/diagnostics",
+                                                                  dds::QosPreset::reliable(10));
   if (period_.count() > 0) thread_ = std::thread([this] { run(); });
 }
 

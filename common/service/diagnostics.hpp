@@ -25,7 +25,10 @@ class Diagnostics {
  public:
   // Publishes on "diagnostics" (relative to the node namespace) every period; period 0: never
   // on its own (publish_now() only, e.g. for tests).
-  Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period = std::chrono::milliseconds(1000));
+  // ns: publish on ns/diagnostics as node ns/<node name> instead (a process that serves several
+  // vehicles, one Diagnostics each); the node's refused samples of every topic are in each.
+  Diagnostics(dds::Node& node, std::string service, std::chrono::milliseconds period = std::chrono::milliseconds(1000),
+              const std::string& ns = "");
   ~Diagnostics();
 
   // A counter by name, created at zero on first use; the reference stays valid.

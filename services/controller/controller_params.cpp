@@ -2,12 +2,16 @@
 
 
 #include "control/critic_basis.hpp"
+#include "names/names.hpp"
 
 namespace curvetrack::controller {
 
 config::Schema ControllerParams::schema()
 {
   config::Schema s("controller", "Onboard path tracking: learned policy (irl) or a baseline (plos, nlgl, bs, npfg).");
+  s.add_string_list("vehicles", {},
+                    "vehicle namespaces this process controls, each on its own topics, e.g. [/uav1, /uav2]; empty: the "
+                    "node's namespace");
   s.add_string("kind", "irl", "controller law").one_of(control::controller_kinds());
   s.add_string("policy_file", "", "irl: policy YAML flown from the start; relative to the params file; empty = LQR initial policy");
   s.add_string("basis", "trig9", "irl without policy_file: critic basis of the LQR initial policy");
@@ -59,6 +63,16 @@ config::Schema ControllerParams::schema()
 ControllerParams ControllerParams::from(const config::ParameterSet& p)
 {
   ControllerParams c;
+  for (const std::string& v : p.get_string_list("vehicles")) {
+    try {
+      const std::string ns = names::normalize_namespace(v);
+      for (const std::string& seen : c.vehicles)
+        if (seen == ns) throw p.error("vehicles", "vehicle '" + ns + "' is listed twice");
+      c.vehicles.push_back(ns);
+    } catch (const names::NameError& e) {
+      throw p.error("vehicles", std::string("bad vehicle namespace '") + v + "': " + e.what());
+    }
+  }
   c.kind = control::parse_controller_kind(p.get_string("kind"));
   c.policy_file = p.get_path("policy_file");
   c.basis = p.get_string("basis");

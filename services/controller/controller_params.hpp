@@ -16,6 +16,9 @@ namespace curvetrack::controller {
 enum class TargetMode { kTime, kProgress };
 
 struct ControllerParams {
+  // The vehicles one process serves, each on its own topics (NS/state -> NS/control/command, ...),
+  // one participant for all (fleet training); empty: the node's namespace alone.
+  std::vector<std::string> vehicles;
   control::ControllerKind kind = control::ControllerKind::kIrl;
   std::string policy_file;            // irl: policy YAML flown from the start (version 0); "" = initial
   std::string basis = "trig9";        // irl without policy_file: basis of the LQR initial policy

@@ -7,6 +7,7 @@
 #include "service/log.hpp"
 #include "service/node_options.hpp"
 #include "service/run_service.hpp"
+#include "service/service_clock.hpp"
 
 using namespace curvetrack;
 
@@ -26,14 +27,23 @@ int main(int argc, char** argv)
   }
   const bool use_sim_time = args.values.get_bool("use_sim_time");
   return service::run_service(argv[0], [&] {
-    controller::OnboardController logic(params, policy);
     dds::Node node(service::node_options(args));
-    controller::ControllerNode service(node, use_sim_time, std::move(logic));
+    service::ServiceClock clock(node, use_sim_time);
+    // One controller per vehicle namespace, sharing the participant and the clock.
+    const std::vector<std::string> vehicles = params.vehicles.empty() ? std::vector<std::string>{""} : params.vehicles;
+    std::vector<std::unique_ptr<controller::ControllerNode>> services;
+    services.reserve(vehicles.size());
+    for (const std::string& vehicle : vehicles)
+      services.push_back(std::make_unique<controller::ControllerNode>(
+          node, clock, controller::OnboardController(params, policy), vehicle));
+    std::string served;
+    for (const std::string& vehicle : params.vehicles) served += " " + vehicle;
     curvetrack::service::log::info() << node.fully_qualified_name() << " kind "
                                      << curvetrack::control::to_string(params.kind)
                                      << (policy ? " policy " + params.policy_file : std::string())
-                                     << (use_sim_time ? " (sim time)" : "");
-    service.run();
+                                     << (use_sim_time ? " (sim time)" : "")
+                                     << (served.empty() ? std::string() : ", vehicles" + served);
+    controller::run_controllers(clock, services);
     return 0;
   });
 }

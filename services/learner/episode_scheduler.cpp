@@ -50,24 +50,76 @@ EpisodeScheduler::EpisodeScheduler(learning::StartBox starts, double episode_dur
   starts_.validate();
 }
 
+std::unique_ptr<learning::StartSampler> EpisodeScheduler::make_sampler(const std::string& key,
+                                                                       const path::Path& path) const
+{
+  // Reproducible from the seed and the vehicle's name.
+  const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(key)*0x9E3779B97F4A7C15ull);
+  return std::make_unique<learning::StartSampler>(path, starts_, vehicle_seed);
+}
+
+void EpisodeScheduler::hold(bool held)
+{
+  held_ = held;
+  for (auto& [name, v] : vehicles_) v.held = held;
+}
+
+void EpisodeScheduler::hold(const std::string& vehicle, bool held)
+{
+  auto it = vehicles_.find(vehicle);
+  if (it != vehicles_.end()) it->second.held = held;
+}
+
+void EpisodeScheduler::share_starts(const std::string& stream_vehicle)
+{
+  shared_.emplace(stream_vehicle);
+  auto it = vehicles_.find(stream_vehicle);
+  if (it != vehicles_.end() && it->second.path) shared_->sampler = make_sampler(stream_vehicle, *it->second.path);
+}
+
+bool EpisodeScheduler::flies_stream_path(const Vehicle& v) const
+{
+  auto it = vehicles_.find(shared_->key);
+  if (it == vehicles_.end() || !it->second.path) return false;
+  const Vehicle& s = it->second;
+  return v.closed == s.closed && v.v_d == s.v_d && v.control_points == s.control_points;
+}
+
+bool EpisodeScheduler::in_flight(std::uint32_t episode) const
+{
+  for (const auto& [name, v] : vehicles_)
+    if (v.requested == episode && !v.want_new) return true;
+  return false;
+}
+
 std::string EpisodeScheduler::set_path(const std::string& vehicle, const msg::Path& m)
 {
+  const bool fresh = vehicles_.find(vehicle) == vehicles_.end();
   Vehicle& v = vehicles_[vehicle];
+  if (fresh) v.held = held_;
   if (m.path_id() == v.path_id && v.path) return "";
+  std::vector<Eigen::Vector2d> cps;
   try {
-    std::vector<Eigen::Vector2d> cps;
     for (const auto& c : m.control_points()) cps.emplace_back(c.x(), c.y());
-    v.path.emplace(std::move(cps), m.closed());
+    v.path.emplace(cps, m.closed());
   } catch (const std::exception& e) {
     return e.what();
   }
   v.path_id = m.path_id();
   v.v_d = m.v_d();
-  // One stream of starts per vehicle, reproducible from the seed and the vehicle's name.
-  const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(vehicle) * 0x9E3779B97F4A7C15ull);
-  v.sampler = std::make_unique<learning::StartSampler>(*v.path, starts_, vehicle_seed);
+  v.control_points = std::move(cps);
+  v.closed = m.closed();
+  v.sampler = make_sampler(vehicle, *v.path);
   v.want_new = true;
   v.acknowledged = false;
+  if (shared_) {
+    if (vehicle == shared_->key) {
+      shared_->sampler = make_sampler(vehicle, *v.path);
+      shared_->index = 0;
+    } else if (vehicles_.count(shared_->key) && vehicles_.at(shared_->key).path && !flies_stream_path(v)) {
+      return "shared starts: the path differs from " + shared_->key + "'s (one sequence of starts needs one path)";
+    }
+  }
   return "";
 }
 
@@ -107,10 +159,14 @@ void EpisodeScheduler::restart_starts()
 {
   for (auto& [name, v] : vehicles_) {
     if (!v.path) continue;
-    const std::uint64_t vehicle_seed = seed_ ^ (std::hash<std::string>{}(name) * 0x9E3779B97F4A7C15ull);
-    v.sampler = std::make_unique<learning::StartSampler>(*v.path, starts_, vehicle_seed);
+    v.sampler = make_sampler(name, *v.path);
     v.want_new = true;
     v.start_index = 0;
+  }
+  if (shared_) {
+    auto it = vehicles_.find(shared_->key);
+    if (it != vehicles_.end() && it->second.path) shared_->sampler = make_sampler(shared_->key, *it->second.path);
+    shared_->index = 0;
   }
 }
 
@@ -120,9 +176,19 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
   for (auto& [name, v] : vehicles_) {
     if (!v.path) continue;
     if (v.want_new) {
-      if (held_) continue;
+      if (v.held) continue;
+      // The stream this episode's start (and air) comes from: the vehicle's own, or the shared one.
+      learning::StartSampler* sampler = v.sampler.get();
+      const std::string* key = &name;
+      std::uint64_t* index = &v.start_index;
+      if (shared_) {
+        if (!shared_->sampler || !flies_stream_path(v)) continue;
+        sampler = shared_->sampler.get();
+        key = &shared_->key;
+        index = &shared_->index;
+      }
       // Open paths: keep the VTP from running off the end during the episode.
-      const learning::TrackingStart start = v.sampler->next(v.path->closed() ? 0.0 : v.v_d * episode_duration_);
+      const learning::TrackingStart start = sampler->next(v.path->closed() ? 0.0 : v.v_d * episode_duration_);
       msg::SimCommand c;
       c.kind(msg::SimCommand_Constants::KIND_RESET_FRENET);
       c.vehicle(name);
@@ -136,20 +202,20 @@ std::vector<msg::SimCommand> EpisodeScheduler::due(WallTime now)
       v.commands.clear();
       if (air_) {
         // Keyed on the vehicle and the start's index, apart from the starts' own stream.
-        const std::uint64_t key =
-            mix(seed_ ^ (std::hash<std::string>{}(name)*0x9E3779B97F4A7C15ull)) + v.start_index * 4;
-        const double speed = air_->wind_min + (air_->wind_max - air_->wind_min) * unit(key);
-        const double direction = 2.0 * kPi * unit(key + 1);
+        const std::uint64_t air_key =
+            mix(seed_ ^ (std::hash<std::string>{}(*key) * 0x9E3779B97F4A7C15ull)) + *index * 4;
+        const double speed = air_->wind_min + (air_->wind_max - air_->wind_min) * unit(air_key);
+        const double direction = 2.0 * kPi * unit(air_key + 1);
         msg::SimCommand w;
         w.kind(msg::SimCommand_Constants::KIND_SET_WIND);  // steady now, gusts of this seed from the reset that follows
         w.vehicle(name);
         w.wind_x(speed * std::cos(direction));
         w.wind_y(speed * std::sin(direction));
         w.gusts(air_->gusts);
-        w.seed(static_cast<std::uint32_t>(mix(key + 2) | 1u));  // 0 means "the sim's own": never sent
+        w.seed(static_cast<std::uint32_t>(mix(air_key + 2) | 1u));  // 0 means "the sim's own": never sent
         v.commands.push_back(w);
       }
-      ++v.start_index;
+      ++*index;
       v.commands.push_back(c);
       v.requested = c.episode();
       v.acknowledged = false;

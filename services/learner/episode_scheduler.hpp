@@ -8,6 +8,11 @@
 // a speed in [wind_min, wind_max], and a gust level with a seed of that start's own, so the n-th
 // episode after restart_starts() flies the same start in the same air for every policy version
 // (common random numbers for the safeguarded improvement: learning/safeguarded_improvement.hpp).
+//
+// Shared starts (fleet training, share_starts()): one sequence of starts for all the vehicles, drawn
+// in episode order from the stream the named vehicle alone would fly, each episode to whichever
+// vehicle is free next. The n-th episode after restart_starts() then flies the n-th start whatever
+// vehicle flies it and however many vehicles there are; every vehicle must fly the same path.
 #pragma once
 
 #include <chrono>
@@ -16,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "curvetrack_msgs/EpisodeStart.h"
@@ -57,8 +63,16 @@ class EpisodeScheduler {
   // Every new episode from now on starts in this air (nullopt: the sim's own, as configured).
   void set_air(std::optional<EpisodeAir> air);
   // While held, due() starts no new episode (the learner waits for the controller to fly a newly
-  // published version before restarting the starts: reproducible batches).
-  void hold(bool held) { held_ = held; }
+  // published version before restarting the starts: reproducible batches). hold(bool) holds or
+  // releases every vehicle; hold(vehicle, bool) one (each vehicle's controller switches on its own).
+  void hold(bool held);
+  void hold(const std::string& vehicle, bool held);
+  // One sequence of starts for all the vehicles, the one `stream_vehicle` would fly alone (its name
+  // keys the stream, its path the starts). A vehicle whose path differs gets no episode.
+  void share_starts(const std::string& stream_vehicle);
+  // The episode is some vehicle's current one and has not ended (false once it ended, or was given
+  // up for a new path or restart_starts()).
+  bool in_flight(std::uint32_t episode) const;
 
   std::uint32_t next_episode() const { return next_episode_; }
   std::uint64_t episodes_started() const { return started_; }
@@ -79,7 +93,20 @@ class EpisodeScheduler {
     WallTime sent{};
     std::vector<curvetrack_msgs::msg::SimCommand> commands;  // the episode's SET_WIND (if any) and reset
     std::uint64_t start_index = 0;                           // starts drawn since the last restart (the air's stream)
+    std::vector<Eigen::Vector2d> control_points;             // of its path (shared starts: compared with the stream's)
+    bool closed = false;
+    bool held = false;
   };
+  // The stream of starts a vehicle draws from (its own, or the shared one) and that stream's index.
+  struct Stream {
+    explicit Stream(std::string vehicle) : key(std::move(vehicle)) {}
+    std::string key;  // the vehicle name that seeds it
+    std::unique_ptr<learning::StartSampler> sampler;
+    std::uint64_t index = 0;  // starts drawn since the last restart (the air's stream)
+  };
+  std::unique_ptr<learning::StartSampler> make_sampler(const std::string& key, const path::Path& path) const;
+  // Shared starts: the vehicle flies the stream vehicle's path (else it is given no episode).
+  bool flies_stream_path(const Vehicle& v) const;
 
   learning::StartBox starts_;
   double episode_duration_;
@@ -90,8 +117,9 @@ class EpisodeScheduler {
   std::map<std::string, Vehicle> vehicles_;
   std::uint64_t started_ = 0;
   std::uint64_t cut_ = 0;
-  bool held_ = false;
+  bool held_ = false;  // for vehicles not seen yet
   std::optional<EpisodeAir> air_;
+  std::optional<Stream> shared_;
 };
 
 }  // namespace curvetrack::learner

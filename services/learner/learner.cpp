@@ -81,7 +81,7 @@ bool PolicyLearner::add_sample(const curvetrack_msgs::msg::IrlSample& m)
       last_foreign_episode_ = std::max(last_foreign_episode_, m.episode());
       return drop();
     }
-    if (m.episode() <= last_foreign_episode_) return drop();
+    if (m.episode() <= last_foreign_episode_ || m.episode() < first_episode_) return drop();
   }
   const double cut = params_.cut_radius;  // the compact set of the paper: data outside is cut off
   const bool outside =

@@ -50,6 +50,9 @@ class PolicyLearner {
 
   // False when dropped (other version, outside the compact set, not finite, or finished).
   bool add_sample(const curvetrack_msgs::msg::IrlSample& sample);
+  // fixed_starts: the current version learns only from this episode on (its own sequence of starts;
+  // in a fleet another vehicle may still fly an earlier episode when the new version reaches it).
+  void set_first_episode(std::uint32_t episode) { first_episode_ = episode; }
   bool batch_ready() const { return !done() && batch_.ready(); }
   // Evaluates one batch; on acceptance the weights become the next version.
   UpdateOutcome update();
@@ -93,6 +96,7 @@ class PolicyLearner {
   bool failed_ = false;
   int refused_in_row_ = 0;
   std::uint32_t last_foreign_episode_ = 0;  // fixed_starts: newest episode seen flown by another version
+  std::uint32_t first_episode_ = 0;         // fixed_starts: earlier episodes are not learnt from
   struct EpisodeWindow {
     double start;  // first sample's interval start [s]
     bool closed;   // cut: nothing more of it is learnt from

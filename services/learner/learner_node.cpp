@@ -24,6 +24,9 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       probe_(params.probe)
 {
   scheduler_.set_air(params.episode_air);
+  // Fixed starts: the episodes of several vehicles are those the first would fly alone, dealt out
+  // (one vehicle: its own sequence, as before).
+  if (params_.training && params_.fixed_starts) scheduler_.share_starts(params_.vehicles.front());
   status_pub_ = node_.create_publisher<msg::LearnerStatus>("/learner/status", dds::QosPreset::reliable(10));
   for (const std::string& v : params_.vehicles) {
     VehicleIo& io = io_[v];
@@ -106,12 +109,80 @@ void LearnerNode::write_checkpoint()
 
 void LearnerNode::await_switch()
 {
-  // fixed_starts: no new episode until a sample shows the controller flying the version just
-  // published; then the starts restart (see the sample loop). Single vehicle: the batches, hence
-  // the weights, are the same run after run.
+  // fixed_starts: no new episode for a vehicle until a sample shows its controller flying the
+  // version just published; the first such sample restarts the starts (see on_switch_seen). The
+  // batches, hence the weights, are the same run after run, for any number of vehicles.
   if (!(params_.training && params_.fixed_starts)) return;
   awaiting_version_ = learner_.version();
+  awaiting_vehicles_ = std::set<std::string>(params_.vehicles.begin(), params_.vehicles.end());
+  sequence_started_ = false;
+  // What waited for earlier episodes belongs to the version just replaced: dropped (and counted).
+  for (const auto& [episode, p] : pending_)
+    for (const msg::IrlSample& s : p.samples) learner_.add_sample(s);
+  pending_.clear();
+  release_next_ = 0;
   scheduler_.hold(true);
+}
+
+void LearnerNode::start_sequence()
+{
+  // The episodes from here on are the sequence of starts: learnt from in episode order.
+  first_training_episode_ = std::max(first_training_episode_, scheduler_.next_episode());
+  learner_.set_first_episode(scheduler_.next_episode());
+  pending_.clear();
+  release_next_ = scheduler_.next_episode();
+  scheduler_.restart_starts();
+}
+
+void LearnerNode::on_switch_seen(const std::string& vehicle)
+{
+  if (awaiting_vehicles_.erase(vehicle) == 0) return;
+  if (!sequence_started_) {
+    sequence_started_ = true;
+    start_sequence();
+  }
+  scheduler_.hold(vehicle, false);
+  if (awaiting_vehicles_.empty()) awaiting_version_ = 0;
+}
+
+void LearnerNode::offer(const msg::IrlSample& sample, bool ended)
+{
+  if (release_next_ == 0 || sample.episode() < release_next_) {
+    learner_.add_sample(sample);  // an earlier sequence (dropped), or the tail of a released episode
+    return;
+  }
+  PendingEpisode& p = pending_[sample.episode()];
+  p.samples.push_back(sample);
+  if (ended) p.complete = true;
+  release();
+}
+
+void LearnerNode::release()
+{
+  while (!learner_.batch_ready()) {
+    auto it = pending_.find(release_next_);
+    if (it == pending_.end() || !it->second.complete) {
+      // Given up without an end (a new path): nothing more of it comes, the next one is learnt from.
+      const bool given_up = release_next_ < scheduler_.next_episode() && !scheduler_.in_flight(release_next_);
+      if (!given_up) {
+        if (it == pending_.end()) return;
+        // The current episode: its samples go on at once, the rest of it follows them.
+        std::vector<msg::IrlSample>& samples = it->second.samples;
+        std::size_t used = 0;
+        while (used < samples.size() && !learner_.batch_ready()) learner_.add_sample(samples[used++]);
+        samples.erase(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(used));
+        return;
+      }
+    }
+    if (it != pending_.end()) {
+      for (const msg::IrlSample& s : it->second.samples) {
+        if (learner_.batch_ready()) break;
+        learner_.add_sample(s);
+      }
+      pending_.erase(it);
+    }
+    ++release_next_;
+  }
 }
 
 void LearnerNode::start_probe()
@@ -135,8 +206,12 @@ void LearnerNode::end_probe()
   // Training proper: its own episodes (probe episodes still in flight end now) from the first
   // start of the seeded sequence, as without a probe.
   scheduler_.set_episode_duration(params_.episode_duration);
-  scheduler_.restart_starts();
-  first_training_episode_ = scheduler_.next_episode();
+  if (params_.fixed_starts) {
+    start_sequence();
+  } else {
+    first_training_episode_ = scheduler_.next_episode();
+    scheduler_.restart_starts();
+  }
 }
 
 void LearnerNode::note_waiting_for_path() const
@@ -202,12 +277,9 @@ int LearnerNode::run()
         auto [vehicle, sample] = samples_.front();
         samples_.pop_front();
         if (params_.training) {
-          if (awaiting_version_ != 0 && sample.policy_version() == awaiting_version_) {
-            // The controller flies the new version: its episodes start now, from the first start.
-            awaiting_version_ = 0;
-            scheduler_.hold(false);
-            scheduler_.restart_starts();
-          }
+          // A controller flies the new version: its vehicle's episodes start now (the sequence's
+          // first start for the first vehicle).
+          if (awaiting_version_ != 0 && sample.policy_version() == awaiting_version_) on_switch_seen(vehicle);
           const bool active = scheduler_.active_episode(vehicle) == sample.episode();
           const std::uint64_t cut_before = scheduler_.episodes_cut();
           const bool ended = scheduler_.on_sample(vehicle, sample);
@@ -222,9 +294,14 @@ int LearnerNode::run()
             continue;
           }
           if (sample.episode() < first_training_episode_) continue;  // flown during the probe
+          if (params_.fixed_starts) {
+            offer(sample, ended);
+            continue;
+          }
         }
         learner_.add_sample(sample);
       }
+      if (params_.training && params_.fixed_starts && !probing_ && !learner_.batch_ready()) release();
       if (!learner_.batch_ready()) break;
       phase = "updating";
       const UpdateOutcome o = learner_.update();

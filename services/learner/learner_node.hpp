@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,14 @@ class LearnerNode {
   void start_probe();
   void end_probe();
   void await_switch();
+  // fixed_starts: a vehicle's sample showing the awaited version releases that vehicle; the first
+  // one also starts the version's sequence of starts.
+  void on_switch_seen(const std::string& vehicle);
+  void start_sequence();
+  // fixed_starts: samples reach the learner in episode order (the order one vehicle flies them), so
+  // the batch does not depend on how the vehicles' samples interleave; later episodes wait here.
+  void offer(const curvetrack_msgs::msg::IrlSample& sample, bool ended);
+  void release();
 
   dds::Node& node_;
   LearnerParams params_;
@@ -77,6 +86,14 @@ class LearnerNode {
   bool probing_ = false;
   std::uint32_t first_training_episode_ = 0;  // samples of earlier (probe) episodes are not learnt from
   std::uint32_t awaiting_version_ = 0;        // fixed_starts: published, not yet seen flown
+  std::set<std::string> awaiting_vehicles_;   // fixed_starts: not yet seen flying awaiting_version_
+  bool sequence_started_ = false;             // the awaited version's starts have begun
+  struct PendingEpisode {
+    std::vector<curvetrack_msgs::msg::IrlSample> samples;
+    bool complete = false;
+  };
+  std::map<std::uint32_t, PendingEpisode> pending_;  // fixed_starts: episodes waiting for earlier ones
+  std::uint32_t release_next_ = 0;                   // the episode whose samples go to the learner now (0: none)
 };
 
 }  // namespace curvetrack::learner

@@ -453,7 +453,9 @@ void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
       for (const auto& s : o.imu) add(io.imu, imu_msg(s));
       for (const auto& s : o.airspeed) add(io.airspeed, airspeed_msg(s));
     }
-    add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
+    // A stream nobody reads is not written (a volatile writer gives a later reader none of it anyway):
+    // in fleet training that is a sample less per vehicle and step.
+    if (io.truth->matched_count() > 0) add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
     if (io.state) add(io.state, perfect_state_msg(o.truth, t_ns));
   }
   msg::Clock c;

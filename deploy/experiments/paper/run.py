@@ -2,13 +2,17 @@
 """The paper experiment end to end (README: deploy/run-experiment.sh, which builds first).
 
     deploy/experiments/paper/run.py [--out DIR] [--quick] [--publish] [--bin-dir DIR] [--policy FILE]
-        [--wind E,N] [--seed N] [--no-flight-learning]
+        [--wind E,N] [--seed N] [--no-flight-learning] [--fleet N]
 
 Phase 1 (learning): IRL policy iteration on the kinematic sim in lockstep on deploy/paths/training.yaml
   with the Table 1 settings (v_d 19 m/s, 14 <= u_v <= 24, |u_w| <= 0.6, Q = I, R = I), learner in
   training mode with the method's default configuration (deploy/params/learner_training.yaml), the
-  recorder on /learner/status, /uav1/learning/policy and /uav1/learning/samples -> OUT/training.mcap.
-  Ends when the learner stops (converged, or max_iterations) -> OUT/trained_policy.yaml.
+  recorder on /learner/status, /uav1/learning/policy and every vehicle's learning/samples -> OUT/training.mcap.
+  Fleet training (--fleet N, default FLEET_VEHICLES): N vehicles /uav1../uavN step together in the one
+  lockstep sim, one controller process serves them all (a command topic per vehicle), one learner learns
+  from all; with fixed starts they fly the episodes one vehicle would, and the learner takes the samples
+  in episode order, so the policy is the one vehicle's (--fleet 1). Ends when the learner stops
+  (converged, or max_iterations) -> OUT/trained_policy.yaml.
 Phase 2 (evaluation): per controller (irl with the phase-1 policy, plos, nlgl, bs, npfg) the 6-DOF fixed
   wing in lockstep on deploy/paths/hil.yaml (closed, v_d 15) with the HIL box and the airframe that
   holds it (deploy/params/airframe_hil.yaml: 10 <= u_v <= 18, 5 kg, airspeed_min 9.5), steady wind plus
@@ -59,6 +63,8 @@ PUBLISH_DIR = os.path.join(REPO, "docs", "results", "paper")
 CONTROLLERS = ["irl", "plos", "nlgl", "bs", "npfg"]
 SWEEP = os.path.join(REPO, "deploy", "experiments", "sweep", "run.py")
 NS = "/uav1"
+# Phase 1's vehicles: the fastest fleet measured on a 2-core machine (docs/performance.md, "Fleet training").
+FLEET_VEHICLES = 10
 
 # Phase 2 set-up, one place (documented in the report README). The vehicle -- the HIL box and the
 # airframe that can hold it -- is deploy/params/airframe_hil.yaml, as for deploy/launch/fly_fixed_wing.yaml.
@@ -227,29 +233,32 @@ def recorder_service(output, allow=None, namespaces=None, deny=None):
     return {"name": "recorder", "executable": "curvetrack-recorder", "args": args}
 
 
-def training_launch(out, mode):
+def training_launch(out, mode, vehicles):
+    fleet = ["/uav%d" % (i + 1) for i in range(vehicles)]
+    box = {"box.v_min": 14.0, "box.v_max": 24.0, "box.w_max": 0.6}
+    planners = [{"name": "planner" if len(fleet) == 1 else "planner" + ns.replace("/", "_"),
+                 "executable": "curvetrack-planner", "namespace": ns,
+                 "params_files": [params("planner.yaml")], "parameters": dict(box)} for ns in fleet]
     return {
         "grace_period": 10.0,
         "services": [
-            {"name": "planner", "executable": "curvetrack-planner", "namespace": NS,
-             "params_files": [params("planner.yaml")],
-             "parameters": {"box.v_min": 14.0, "box.v_max": 24.0, "box.w_max": 0.6}},
+            *planners,
             recorder_service(os.path.join(out, "training.mcap"),
-                             allow=["/learner/status", NS + "/learning/policy", NS + "/learning/samples",
-                                    NS + "/mission/path"]),
+                             allow=["/learner/status", NS + "/learning/policy", NS + "/mission/path"] +
+                                   [ns + "/learning/samples" for ns in fleet]),
             {"name": "controller", "executable": "curvetrack-controller", "namespace": NS,
              "params_files": [params("controller_training.yaml")],
-             "parameters": dict(mode["controller_training"])},
+             "parameters": dict(mode["controller_training"], vehicles=fleet)},
             {"name": "learner", "executable": "curvetrack-learner",
              "params_files": [params("learner_training.yaml")],
              "parameters": dict({"output_policy": os.path.join(out, "trained_policy.yaml"),
                                  "checkpoint_file": os.path.join(out, "learner_checkpoint.yaml"),
-                                 "q_diag": [1.0, 1.0, 1.0], "r_diag": [1.0, 1.0]}, **mode["learner"]),
+                                 "q_diag": [1.0, 1.0, 1.0], "r_diag": [1.0, 1.0], "vehicles": fleet}, **mode["learner"]),
              "exit_with": True, "start_delay": 1.0},
             {"name": "sim", "executable": "curvetrack-sim", "namespace": NS,
              "params_files": [params("sim_training.yaml")],
-             "parameters": {"box.v_min": 14.0, "box.v_max": 24.0, "box.w_max": 0.6, "seed": 1,
-                            "summary_file": os.path.join(out, "logs", "training_sim_summary.yaml")}},
+             "parameters": dict(box, seed=1, vehicles=fleet,
+                                summary_file=os.path.join(out, "logs", "training_sim_summary.yaml"))},
         ],
     }
 
@@ -369,8 +378,14 @@ def main(argv):
     parser.add_argument("--hosts", choices=["local", "netns"], default="local",
                         help="netns: every flight split over a ground and a vehicle network namespace (root; "
                              "docs/deployment.md)")
+    parser.add_argument("--fleet", type=int, default=FLEET_VEHICLES,
+                        help="phase 1's vehicles, stepping together in one lockstep sim (default %d; 1: one vehicle; "
+                             "the same policy either way)" % FLEET_VEHICLES)
     parser.add_argument("--command", help=argparse.SUPPRESS)  # the user's command line, for the README
     args = parser.parse_args(argv)
+    if not 1 <= args.fleet <= 64:
+        sys.stderr.write("run-experiment: error: --fleet %d: expected 1 to 64 vehicles\n" % args.fleet)
+        return 2
     if args.hosts == "netns" and os.geteuid() != 0:
         sys.stderr.write("run-experiment: error: --hosts netns needs root (the launcher makes network namespaces)\n")
         return 2
@@ -442,7 +457,7 @@ def main(argv):
             t0 = time.monotonic()
             echo = lambda line: ("learner: iteration" in line or "learner: converged" in line or "learner: prob" in line or
                                  "learner: stopped" in line or "learner: wrote" in line or important(line))
-            code = launch(training_launch(out, mode), "phase1_training", echo)
+            code = launch(training_launch(out, mode, args.fleet), "phase1_training", echo)
             walls["phase 1 (learning)"] = time.monotonic() - t0
             if code != 0 or not os.path.isfile(policy):
                 raise PhaseFailed("phase 1 failed (launcher exit %d): see %s" % (code, os.path.join(out, "logs", "phase1_training.log")))
@@ -645,9 +660,12 @@ def write_readme(path, args, command, started, walls, iterations, probe, pose, m
         lines.append("* **Phase 1 (learning)**: `curvetrack-sim` kinematic model (46) in lockstep (dt 0.02 s, perfect "
                      "state) on `deploy/paths/training.yaml` (open, v_d = 19 m/s), box 14 <= u_v <= 24 m/s, "
                      "|u_w| <= 0.6 rad/s, Q = I, R = I (Table 1); controller `irl` (trig9 basis, T = 0.1 s) starting "
-                     "from the LQR initial policy; learner in training mode with `deploy/params/learner_training.yaml` "
+                     "from the LQR initial policy; %s; learner in training mode with `deploy/params/learner_training.yaml` "
                      "(least squares, ridge 1, fixed starts, episodes of 20 s from random errors |x_e|, |y_e| <= 50 m, "
                      "|psi_e| <= pi%s). Result: %s iterations." % (
+                         ("fleet training: %d vehicles step together in the one sim, one controller process serves "
+                          "them all, and they fly the episodes one vehicle would (the same policy as `--fleet 1`)" % args.fleet
+                          if args.fleet > 1 else "one vehicle"),
                          (", QUICK overrides: %s" % ", ".join("%s %s" % kv for kv in sorted(
                              dict(mode["learner"], **mode["controller_training"]).items()))) if quick else
                          ", batch 2000, sample spacing 0.5 s, relative tolerance 0.01, at most 30 iterations",

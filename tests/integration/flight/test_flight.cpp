@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -190,6 +191,106 @@ TEST(Flight, LockstepTrainingWithFixedStartsIsReproducible)
   const std::string a = train("a"), b = train("b");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b) << "two trainings with the same settings learnt different weights";
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// Fleet training (deploy/params/learner_training.yaml's fixed starts): N vehicles step together in
+// one lockstep sim, one controller process serves them all (one command topic per vehicle), one
+// learner learns from all. The vehicles fly the sequence of starts one vehicle would fly, and the
+// learner takes the samples in episode order: the weights are a single vehicle's, run after run.
+struct FleetRun {
+  std::string weights;
+  std::string comment;  // the policy file's first line: iterations, converged or not
+  std::string learner_output;
+};
+
+FleetRun train_fleet(const std::string& dir, const std::string& name, int vehicles,
+                     std::vector<std::unique_ptr<Observer>>* observers = nullptr)
+{
+  std::string list;
+  std::vector<std::string> names;
+  for (int i = 1; i <= vehicles; ++i) {
+    names.push_back("/uav" + std::to_string(i));
+    list += (i > 1 ? ", " : "") + names.back();
+  }
+  const std::string policy = dir + "/" + name + ".yaml";
+  std::vector<std::unique_ptr<ChildProcess>> planners;
+  for (const std::string& ns : names)
+    planners.push_back(start("curvetrack-planner", {"--ns", ns, "-p", "path_file:=" + kTrainingPath}));
+  auto ctrl = controller({"-p", "vehicles:=[" + list + "]"});
+  auto learner = start("curvetrack-learner",
+                       {"-p", "training:=true",   "-p", "fixed_starts:=true",       "-p", "vehicles:=[" + list + "]",
+                        "-p", "batch_size:=60",   "-p", "max_iterations:=6",        "-p", "episode_duration:=4.0",
+                        "-p", "tolerance:=0.2",   "-p", "relative_tolerance:=true", "-p", "seed:=5",
+                        "-p", "reset_retry:=0.2", "-p", "probe.episodes:=4",        "-p", "probe.duration:=6.0",
+                        "-p", "probe.hold:=2.0",  "-p", "output_policy:=" + policy});
+  if (observers) {
+    for (auto& o : *observers) {
+      EXPECT_TRUE(o->wait_for_command_writer(30s)) << ctrl->describe();
+    }
+  }
+  // A loaded machine must not time a step out (that would change the flight, not just slow it).
+  auto sim = kinematic_sim(0.0, {"-p", "vehicles:=[" + list + "]", "-p", "lockstep_timeout:=30.0"});
+  const auto rc = learner->wait_for_exit(90s);
+  EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << ctrl->describe() << sim->describe();
+  stop(sim);
+  EXPECT_FALSE(std::regex_search(sim->output(), std::regex("lockstep_timeouts: [1-9]"))) << sim->output();
+  stop(ctrl);
+  for (auto& p : planners) stop(p);
+  FleetRun r;
+  r.learner_output = learner->output();
+  std::ifstream in(policy);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (r.comment.empty()) r.comment = line;
+    if (line.rfind("weights:", 0) == 0) r.weights = line;
+  }
+  return r;
+}
+
+TEST(Flight, FleetTrainingConvergesToTheWeightsOfOneVehicleRunAfterRun)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner");
+  const std::string dir = curvetrack::test::make_temp_dir("fleet-training");
+  const FleetRun one = train_fleet(dir, "one", 1);
+  ASSERT_FALSE(one.weights.empty()) << one.learner_output;
+  EXPECT_NE(one.comment.find(", converged"), std::string::npos) << one.comment << "\n" << one.learner_output;
+  const FleetRun three = train_fleet(dir, "three", 3);
+  EXPECT_EQ(three.weights, one.weights) << "three vehicles learnt other weights than one\n" << three.learner_output;
+  EXPECT_EQ(three.comment, one.comment);
+  const FleetRun again = train_fleet(dir, "three-again", 3);
+  EXPECT_EQ(again.weights, three.weights) << "two fleet trainings with the same settings learnt different weights";
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// In one lockstep sim, every vehicle of the fleet flies its own episodes (an episode is one
+// vehicle's) and gets its own commands, on its own topics.
+TEST(Flight, FleetVehiclesEachGetTheirOwnEpisodesAndCommands)
+{
+  REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner");
+  const std::string dir = curvetrack::test::make_temp_dir("fleet-episodes");
+  std::vector<std::unique_ptr<Observer>> observers;
+  for (int i = 1; i <= 3; ++i) observers.push_back(std::make_unique<Observer>("/uav" + std::to_string(i)));
+  const FleetRun run = train_fleet(dir, "fleet", 3, &observers);
+  ASSERT_FALSE(run.weights.empty()) << run.learner_output;
+  std::map<std::uint32_t, std::size_t> owner;  // episode -> vehicle
+  for (std::size_t v = 0; v < observers.size(); ++v) {
+    std::lock_guard<std::mutex> lock(observers[v]->mutex());
+    const auto& commands = observers[v]->commands_;
+    ASSERT_GT(commands.size(), 100u) << "vehicle " << v + 1 << " got no commands";
+    std::set<std::uint32_t> episodes;
+    double last_stamp = -1.0;
+    for (const auto& c : commands) {
+      if (c.episode != 0) episodes.insert(c.episode);
+      EXPECT_GE(c.state_stamp, last_stamp) << "vehicle " << v + 1 << ": commands out of order";
+      last_stamp = c.state_stamp;
+    }
+    EXPECT_GE(episodes.size(), 3u) << "vehicle " << v + 1 << " flew too few episodes";
+    for (std::uint32_t e : episodes) {
+      auto [it, fresh] = owner.emplace(e, v);
+      EXPECT_TRUE(fresh) << "episode " << e << " flown by vehicles " << it->second + 1 << " and " << v + 1;
+    }
+  }
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
 

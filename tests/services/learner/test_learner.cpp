@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "control/irl_controller.hpp"
 #include "learner/admissibility_probe.hpp"
@@ -584,4 +585,104 @@ TEST(LearnerParams, FlightLearningKeysAreReadAndTheirMisusesAreRefusedByName)
   refused_naming(p, "episode_wind");
   p.set("episode_wind", std::vector<double>{}, o);
   refused_naming(p, "episode_gusts");  // gusts without wind
+}
+
+// Fleet training: with shared starts the n-th episode after a restart flies the n-th start of the
+// stream vehicle's own sequence, whichever vehicle is free, so N vehicles fly the starts one would.
+TEST(EpisodeScheduler, SharedStartsDealOneVehiclesSequenceToTheFleet)
+{
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  learner::EpisodeScheduler alone(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  alone.share_starts("/uav1");
+  ASSERT_EQ(alone.set_path("/uav1", path_message()), "");
+  std::vector<msg::SimCommand> sequence;
+  for (int i = 0; i < 5; ++i) {
+    const auto c = alone.due(t0);
+    ASSERT_EQ(c.size(), 1u);
+    sequence.push_back(c.front());
+    alone.restart_starts();  // a restart begins the sequence again ...
+  }
+  EXPECT_DOUBLE_EQ(sequence[1].s0(), sequence[0].s0());  // ... from its first start
+  learner::EpisodeScheduler unshared(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  ASSERT_EQ(unshared.set_path("/uav1", path_message()), "");
+  EXPECT_DOUBLE_EQ(unshared.due(t0).front().y_e(), sequence[0].y_e())
+      << "one vehicle: its own sequence, as without sharing";
+
+  learner::EpisodeScheduler fleet(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  fleet.share_starts("/uav1");
+  ASSERT_EQ(fleet.set_path("/uav2", path_message()), "");
+  EXPECT_TRUE(fleet.due(t0).empty()) << "no start before the stream vehicle's path is known";
+  ASSERT_EQ(fleet.set_path("/uav1", path_message()), "");
+  ASSERT_EQ(fleet.set_path("/uav3", path_message()), "");
+  const auto first = fleet.due(t0);
+  ASSERT_EQ(first.size(), 3u);  // every vehicle gets its own episode
+  learner::EpisodeScheduler reference(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  reference.share_starts("/uav1");
+  ASSERT_EQ(reference.set_path("/uav1", path_message()), "");
+  std::vector<msg::SimCommand> starts;
+  for (int i = 0; i < 4; ++i) {
+    const auto c = reference.due(t0);
+    starts.push_back(c.front());
+    reference.on_sample("/uav1", msg::IrlSample());  // (unacknowledged: ends nothing)
+    // End the episode the way the sim and the samples would.
+    msg::EpisodeStart ack;
+    ack.vehicle("/uav1");
+    ack.episode(c.front().episode());
+    reference.on_episode_start(ack);
+    msg::IrlSample s;
+    s.episode(c.front().episode());
+    time::to_idl(time::seconds_to_nanoseconds(6.0), s.header().stamp());
+    ASSERT_TRUE(reference.on_sample("/uav1", s));
+  }
+  std::set<std::string> vehicles;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    vehicles.insert(first[i].vehicle());
+    EXPECT_EQ(first[i].episode(), i + 1);
+    EXPECT_DOUBLE_EQ(first[i].s0(), starts[i].s0()) << "episode " << i + 1;
+    EXPECT_DOUBLE_EQ(first[i].x_e(), starts[i].x_e());
+    EXPECT_DOUBLE_EQ(first[i].psi_e(), starts[i].psi_e());
+  }
+  EXPECT_EQ(vehicles.size(), 3u);
+  // The vehicle that ends first flies the next start.
+  msg::EpisodeStart ack;
+  ack.vehicle(first[1].vehicle());
+  ack.episode(first[1].episode());
+  fleet.on_episode_start(ack);
+  EXPECT_TRUE(fleet.in_flight(first[1].episode()));
+  msg::IrlSample s;
+  s.episode(first[1].episode());
+  time::to_idl(time::seconds_to_nanoseconds(6.0), s.header().stamp());
+  ASSERT_TRUE(fleet.on_sample(first[1].vehicle(), s));
+  EXPECT_FALSE(fleet.in_flight(first[1].episode()));
+  const auto next = fleet.due(t0);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next.front().vehicle(), first[1].vehicle());
+  EXPECT_EQ(next.front().episode(), 4u);
+  EXPECT_DOUBLE_EQ(next.front().s0(), starts[3].s0());
+}
+
+TEST(EpisodeScheduler, SharedStartsHoldVehiclesOneByOneAndRefuseAnotherPath)
+{
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  learner::EpisodeScheduler fleet(learning::StartBox{}, 5.0, 300.0, 7, 1.0);
+  fleet.share_starts("/uav1");
+  fleet.hold(true);
+  ASSERT_EQ(fleet.set_path("/uav1", path_message()), "");
+  ASSERT_EQ(fleet.set_path("/uav2", path_message()), "");
+  EXPECT_TRUE(fleet.due(t0).empty());
+  fleet.hold("/uav2", false);
+  const auto first = fleet.due(t0);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first.front().vehicle(), "/uav2");
+  EXPECT_EQ(first.front().episode(), 1u);
+  msg::Path other = path_message(2);
+  other.control_points().front().x(other.control_points().front().x() + 10.0);
+  const std::string why = fleet.set_path("/uav3", other);
+  EXPECT_NE(why.find("differs from /uav1"), std::string::npos) << why;
+  fleet.hold(false);
+  const auto rest = fleet.due(t0);
+  ASSERT_EQ(rest.size(), 1u) << "the vehicle on another path gets no episode";
+  EXPECT_EQ(rest.front().vehicle(), "/uav1");
 }
