@@ -215,6 +215,7 @@ FleetRun train_fleet(const std::string& dir, const std::string& name, int vehicl
   }
   const std::string policy = dir + "/" + name + ".yaml";
   std::vector<std::unique_ptr<ChildProcess>> planners;
+  planners.reserve(names.size());
   for (const std::string& ns : names)
     planners.push_back(start("curvetrack-planner", {"--ns", ns, "-p", "path_file:=" + kTrainingPath}));
   auto ctrl = controller({"-p", "vehicles:=[" + list + "]"});
