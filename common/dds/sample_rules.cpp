@@ -1,5 +1,6 @@
 #include "dds/sample_rules.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -106,6 +107,22 @@ void box(Rules& r, const std::string& field, const msg::InputBox& b)
 }
 
 }  // namespace
+
+std::optional<SampleProblem> stamp_ahead_problem(const char* field, const builtin_interfaces::msg::Time& t,
+                                                 std::int64_t now_ns)
+{
+  const std::int64_t stamp = std::int64_t{t.sec()} * 1000000000LL + t.nanosec();
+  if (stamp - now_ns <= lim::kStampAhead) return std::nullopt;
+  return SampleProblem{field, "sec " + std::to_string(t.sec()) + " is more than " +
+                                  std::to_string(lim::kStampAhead / 1000000000LL) + " s beyond this host's clock (" +
+                                  std::to_string(now_ns / 1000000000LL) + " s)"};
+}
+
+std::int64_t system_now_ns()
+{
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 std::optional<SampleProblem> sample_problem(const msg::Airspeed& m)
 {

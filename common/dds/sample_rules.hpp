@@ -10,8 +10,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "curvetrack_msgs/Airspeed.h"
 #include "curvetrack_msgs/Clock.h"
@@ -44,6 +47,7 @@ constexpr std::size_t kPathSamples = 100000;  // Path.samples
 constexpr std::size_t kPolicySize = 10000;    // Policy.weights, Policy.basis_params
 constexpr std::size_t kCounters = 10000;      // Diagnostics.counters
 constexpr std::size_t kStringLength = 4096;   // every string [bytes]
+constexpr std::int64_t kStampAhead = 3600LL * 1000000000LL;  // a stamp beyond the system clock [ns] (1 h)
 }  // namespace sample_limits
 
 // The first rule a sample breaks: the field ("control_points[3].x") and why.
@@ -68,5 +72,43 @@ std::optional<SampleProblem> sample_problem(const curvetrack_msgs::msg::SimComma
 std::optional<SampleProblem> sample_problem(const curvetrack_msgs::msg::SimTruth& m);
 std::optional<SampleProblem> sample_problem(const curvetrack_msgs::msg::TrackingStatus& m);
 std::optional<SampleProblem> sample_problem(const curvetrack_msgs::msg::VehicleState& m);
+
+// Stamps far in the future: a Time field of m (header.stamp, ControlCommand.state_stamp,
+// Clock.clock) more than kStampAhead beyond now_ns, the system clock (ns since the epoch). Call it
+// on a sample that passed sample_problem (its stamps are usable).
+//
+// Why here and against the system clock. The rules above judge a sample alone; a stamp in the
+// future needs a clock, so the subscription's guard (dds::Subscription), which applies the rules,
+// also applies this one, with the system clock read for each sample. It is not the service's own
+// clock (service::ServiceClock: steady time, or sim time from /clock) because the writers of one
+// topic stamp in their own time bases, and the receiver cannot tell which: the lockstep loop in
+// sim time, the planner and the tools in steady time, a ROS 2 node in system time. Sim time
+// starts at 0 and steady time at boot, both behind the system clock, so a stamp more than an hour
+// beyond the system clock is in the future of every time base, whoever wrote it (an hour leaves
+// room for hosts whose clocks disagree). A stamp ahead only in its own time base (a state stamped
+// 100 s ahead of the sim) needs the topic's time base, which the topic contract does not say yet.
+std::optional<SampleProblem> stamp_ahead_problem(const char* field, const builtin_interfaces::msg::Time& t,
+                                                 std::int64_t now_ns);
+std::int64_t system_now_ns();
+
+namespace detail {
+template <class Msg, class = void>
+struct HasHeader : std::false_type {};
+template <class Msg>
+struct HasHeader<Msg, std::void_t<decltype(std::declval<const Msg&>().header().stamp())>> : std::true_type {};
+}  // namespace detail
+
+template <class Msg>
+std::optional<SampleProblem> future_stamp_problem(const Msg& m, std::int64_t now_ns)
+{
+  namespace msg = curvetrack_msgs::msg;
+  if constexpr (detail::HasHeader<Msg>::value) {
+    if (std::optional<SampleProblem> p = stamp_ahead_problem("header.stamp", m.header().stamp(), now_ns)) return p;
+  }
+  if constexpr (std::is_same_v<Msg, msg::ControlCommand>)
+    return stamp_ahead_problem("state_stamp", m.state_stamp(), now_ns);
+  if constexpr (std::is_same_v<Msg, msg::Clock>) return stamp_ahead_problem("clock", m.clock(), now_ns);
+  return std::nullopt;
+}
 
 }  // namespace curvetrack::dds

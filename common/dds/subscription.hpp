@@ -45,11 +45,13 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
   {
   }
 
-  // A sample that breaks a rule of dds/sample_rules.hpp is dropped and counted on its topic.
+  // A sample that breaks a rule of dds/sample_rules.hpp (a future stamp included) is dropped and
+  // counted on its topic.
   bool passes_rules(const Msg& msg) noexcept
   {
     try {
-      const std::optional<SampleProblem> problem = sample_problem(msg);
+      std::optional<SampleProblem> problem = sample_problem(msg);
+      if (!problem) problem = future_stamp_problem(msg, system_now_ns());
       if (!problem) return true;
       reject_by_rule(problem->field, problem->why);
     } catch (...) {  // no memory for the message text

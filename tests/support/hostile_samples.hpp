@@ -20,7 +20,7 @@
 namespace curvetrack::test {
 
 enum class Defect : std::uint8_t {
-  stamp,       // nanosec >= 1e9, or sec before the epoch
+  stamp,       // nanosec >= 1e9, sec before the epoch, or a sec in 2036..2038 (far beyond any clock)
   non_finite,  // NaN, +inf, -inf
   huge,        // +-1e300, +-DBL_MAX, +-1e13: finite, beyond every limit of dds/sample_rules.hpp
   code,        // a status/kind/level/gusts code the IDL does not define
@@ -85,8 +85,12 @@ class HostileFiller {
   std::int32_t sec()
   {
     const std::int32_t valid = base_.sec();
-    if (hit(Defect::stamp) && next() % 2 == 0) return -1 - static_cast<std::int32_t>(next() % 2000000000u);
-    if (last_hit_) nanosec_defect_ = true;  // the defect goes into this stamp's nanosec
+    if (hit(Defect::stamp)) {
+      const std::uint64_t variant = next() % 3;
+      if (variant == 0) return -1 - static_cast<std::int32_t>(next() % 2000000000u);
+      if (variant == 1) return 2100000000 + static_cast<std::int32_t>(next() % 47483647u);  // 2036..2038
+      nanosec_defect_ = true;  // the defect goes into this stamp's nanosec
+    }
     return valid;
   }
   std::uint32_t nanosec()

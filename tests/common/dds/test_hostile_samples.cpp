@@ -1,6 +1,7 @@
 // The seeded malformed samples of tests/support/hostile_samples.hpp, which the fuzz test
 // (tests/integration/interop/test_hostile_samples.cpp) sends to the services over Fast DDS: here,
-// without DDS, every one of them is refused by the rules of dds/sample_rules.hpp (Policy samples
+// without DDS, every one of them is refused by the rules of dds/sample_rules.hpp, future stamps
+// included (Policy samples
 // with a wrong basis are the controller's check: they must pass the rules and reach it), and
 // every defect of every type occurs.
 #include <gtest/gtest.h>
@@ -20,6 +21,15 @@ using test::Defect;
 constexpr std::uint32_t kSeed = 11;
 constexpr std::uint32_t kSamples = 10000;
 
+// What the subscription's guard says of m: the rules, then the stamps against the system clock.
+template <class Msg>
+std::optional<SampleProblem> refusal(const Msg& m)
+{
+  std::optional<SampleProblem> problem = sample_problem(m);
+  if (!problem) problem = future_stamp_problem(m, system_now_ns());
+  return problem;
+}
+
 TEST(HostileSampleRules, EveryMalformedSampleOfEveryTypeIsRefusedByARuleOrReachesTheServicesCheck)
 {
   for_each_message_type([&](auto tag) {
@@ -31,7 +41,7 @@ TEST(HostileSampleRules, EveryMalformedSampleOfEveryTypeIsRefusedByARuleOrReache
     for (std::uint32_t k = 0; k < kSamples; ++k) {
       const test::HostileSample<Msg> s = test::make_hostile_sample<Msg>(kSeed, k);
       ++seen[static_cast<std::size_t>(s.defect)];
-      const std::optional<SampleProblem> problem = sample_problem(s.msg);
+      const std::optional<SampleProblem> problem = refusal(s.msg);
       if (s.defect == Defect::basis) {
         EXPECT_FALSE(problem) << type << " sample " << k << ": " << problem->field << ": " << problem->why;
         continue;
@@ -85,7 +95,8 @@ TEST(HostileSampleRules, TheSequenceIsTheSameForOneSeedAndDiffersForAnother)
     const auto b = test::make_hostile_sample<curvetrack_msgs::msg::MissionRequest>(kSeed, k);
     EXPECT_EQ(a.defect, b.defect);
     // NaN != NaN: compare what the rules say.
-    EXPECT_EQ(sample_problem(a.msg)->field, sample_problem(b.msg)->field) << k;
+    ASSERT_TRUE(refusal(a.msg) && refusal(b.msg)) << k;
+    EXPECT_EQ(refusal(a.msg)->field, refusal(b.msg)->field) << k;
   }
   unsigned different = 0;
   for (std::uint32_t k = 0; k < 200; ++k)

@@ -110,6 +110,60 @@ TEST(SampleRules, UnusableStampsAreRefusedInEveryTimeField)
   EXPECT_EQ(problem(clock), "clock: sec -5 is before the epoch");
 }
 
+TEST(SampleRules, AStampFarBeyondTheSystemClockIsRefusedInEveryTimeField)
+{
+  const std::int64_t now = 1'800'000'000LL * 1'000'000'000LL;
+  msg::VehicleState s = good_state();
+  s.header().stamp().sec(1'800'003'600);  // an hour ahead: two hosts' clocks may disagree that much
+  EXPECT_FALSE(future_stamp_problem(s, now));
+  s.header().stamp().nanosec(1);
+  ASSERT_TRUE(future_stamp_problem(s, now));
+  EXPECT_EQ(future_stamp_problem(s, now)->field, "header.stamp");
+  EXPECT_EQ(future_stamp_problem(s, now)->why,
+            "sec 1800003600 is more than 3600 s beyond this host's clock (1800000000 s)");
+  s.header().stamp().sec(120);  // sim time, steady time: behind the system clock
+  EXPECT_FALSE(future_stamp_problem(s, now));
+  msg::ControlCommand c;
+  c.state_stamp().sec(2'100'000'000);
+  EXPECT_EQ(future_stamp_problem(c, now)->field, "state_stamp");
+  msg::Clock clock;
+  clock.clock().sec(2'100'000'000);
+  EXPECT_EQ(future_stamp_problem(clock, now)->field, "clock");
+  msg::Policy no_header_check_needed;
+  EXPECT_FALSE(future_stamp_problem(no_header_check_needed, now));
+}
+
+TEST(SampleRules, TheSubscriptionRefusesAFutureStamp)
+{
+  NodeOptions o;
+  o.name = "future";
+  o.ns = "/future";
+  o.domain_id = test::test_domain_id();
+  Node node(o);
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::int32_t> delivered;
+  auto sub = node.create_subscription<msg::VehicleState>("state", QosPreset::reliable(10),
+                                                         [&](const msg::VehicleState& s, const MessageInfo&) {
+                                                           std::lock_guard<std::mutex> lock(m);
+                                                           delivered.push_back(s.header().stamp().sec());
+                                                           cv.notify_all();
+                                                         });
+  auto pub = node.create_publisher<msg::VehicleState>("state", QosPreset::reliable(10));
+  ASSERT_TRUE(pub->wait_for_subscribers(1, 5s));
+  msg::VehicleState s = good_state();
+  s.header().stamp().sec(2'100'000'000);  // 2036
+  ASSERT_TRUE(pub->publish(s));
+  s.header().stamp().sec(12);
+  ASSERT_TRUE(pub->publish(s));
+  {
+    std::unique_lock<std::mutex> lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, 5s, [&] { return !delivered.empty(); }));
+  }
+  EXPECT_EQ(delivered, std::vector<std::int32_t>{12});
+  EXPECT_EQ(node.rejections()->count("/future/state"), 1u);
+}
+
 TEST(SampleRules, AConditionNumberMayBeInfiniteButNotNan)
 {
   msg::LearnerStatus st;
