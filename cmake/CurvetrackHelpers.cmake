@@ -43,7 +43,8 @@ function(curvetrack_add_executable name)
 endfunction()
 
 # The test sets of the sanitizer builds (deploy/run-tests.sh --sanitize, docs/testing.md), as CTest
-# labels: "asan" (ASan + UBSan): every unit and integration test but those labelled slow; "tsan":
+# labels: "asan" (ASan + UBSan): every unit test but those labelled slow (the integration tests
+# would add the whole tree's sanitizer build of every executable to CI: docs/testing.md); "tsan":
 # the unit tests of the DDS layer, the service library and the services (tests/ folders matching
 # CURVETRACK_TSAN_FOLDERS). Each set also gets a target that builds just it: tests-asan, tests-tsan.
 set(CURVETRACK_TSAN_FOLDERS "^(common/dds|common/service|services/.+)$")
@@ -61,7 +62,7 @@ function(curvetrack_add_gtest name)
   endif()
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   list(APPEND ARG_LABELS ${folder})
-  if(NOT "slow" IN_LIST ARG_LABELS)
+  if("unit" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS)
     list(APPEND ARG_LABELS asan)
     set_property(GLOBAL APPEND PROPERTY CURVETRACK_TESTS_asan ${name})
   endif()

@@ -4,7 +4,7 @@
 #
 #   deploy/run-tests.sh [ctest arguments...]     e.g. deploy/run-tests.sh -L unit
 #   deploy/run-tests.sh --sanitize address [ctest arguments...]
-#       ASan + UBSan build in build-asan/: every unit and integration test but the slow ones
+#       ASan + UBSan build in build-asan/: every unit test but the slow ones
 #       (CTest label asan); a report of any process, test or started executable, fails the run.
 #   deploy/run-tests.sh --sanitize thread [ctest arguments...]
 #       TSan build in build-tsan/: the unit tests of the DDS layer, the service library and the
@@ -66,7 +66,10 @@ fi
 reports=$build_dir/sanitizer-reports
 rm -rf "$reports" && mkdir -p "$reports"
 supp=$root/deploy/sanitizers
-export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+# new_delete_type_mismatch=0: Fast DDS 2.9.1's RTPSReader/RTPSWriter destructors delete the statistics
+# part with another size than it was allocated with, in every process that deletes a participant;
+# ASan can only turn that check off, not suppress it per library (docs/testing.md).
+export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:new_delete_type_mismatch=0"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:second_deadlock_stack=1:print_suppressions=0"
