@@ -23,6 +23,7 @@ find_package(fastrtps REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # DDS Security: the keystore checks (common/dds/security.cpp)
 
 include(GNUInstallDirs)
 include(cmake/CurvetrackHelpers.cmake)

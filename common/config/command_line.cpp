@@ -12,8 +12,9 @@ namespace {
 
 bool is_reserved(const std::string& flag)
 {
-  static const std::vector<std::string> kReserved{"--ns", "--name", "--params-file", "-p", "--param", "--dds-profile",
-                                                  "--help", "-h", "--ros-args", "--", "-r", "--remap"};
+  static const std::vector<std::string> kReserved{
+      "--ns",   "--name", "--params-file", "-p", "--param", "--dds-profile", "--security", "--enclave",
+      "--help", "-h",     "--ros-args",    "--", "-r",      "--remap"};
   for (const auto& r : kReserved)
     if (flag == r) return true;
   return false;
@@ -120,6 +121,14 @@ Parameters parse(const std::vector<std::string>& args, const Schema& schema, con
       std::error_code ec;
       if (!std::filesystem::is_regular_file(out.dds_profile, ec))
         throw InputError(out.dds_profile, "--dds-profile", 0, "Fast DDS profile file not found");
+    } else if (flag == "--security") {
+      out.security_keystore = take_value("KEYSTORE");
+      std::error_code ec;
+      if (!std::filesystem::is_directory(out.security_keystore, ec))
+        throw InputError(out.security_keystore, "--security", 0,
+                         "DDS Security keystore not found (make one with deploy/security/make-keystore.sh)");
+    } else if (flag == "--enclave") {
+      out.security_enclave = take_value("NAME");
     } else if (flag == "-r" || flag == "--remap") {
       const std::string rule = take_value("FROM:=TO");
       if (rule.rfind("__ns:=", 0) == 0) ns = rule.substr(6);
@@ -165,7 +174,9 @@ Parameters parse(const std::vector<std::string>& args, const Schema& schema, con
 std::string help_text(const std::string& program, const Schema& schema, const CommandLine& extra)
 {
   std::ostringstream out;
-  out << "usage: " << program << " [--ns NS] [--name NAME] [--params-file FILE]... [-p KEY:=VALUE]... [--dds-profile FILE]";
+  out << "usage: " << program
+      << " [--ns NS] [--name NAME] [--params-file FILE]... [-p KEY:=VALUE]... [--dds-profile FILE]"
+         " [--security KEYSTORE [--enclave NAME]]";
   for (const auto& f : extra.flags()) out << " [" << f.flag << (f.metavar.empty() ? "" : " " + f.metavar) << "]";
   if (const auto* p = extra.positional()) out << " " << (p->min_count == 0 ? "[" + p->metavar + "...]" : p->metavar + "...");
   out << "\n";
@@ -177,6 +188,9 @@ std::string help_text(const std::string& program, const Schema& schema, const Co
       {"--params-file FILE", "ROS 2 params file; repeatable, later files win"},
       {"-p, --param KEY:=VALUE", "parameter override, applied after all files"},
       {"--dds-profile FILE", "Fast DDS XML profile"},
+      {"--security KEYSTORE",
+       "DDS Security: authenticate, check permissions, encrypt (deploy/security/make-keystore.sh)"},
+      {"--enclave NAME", "the keystore's identity to use (default the node's name, e.g. /uav1/controller)"},
       {"-h, --help", "print this help and exit"}};
   for (const auto& f : extra.flags()) {
     std::string doc = f.doc;

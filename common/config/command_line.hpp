@@ -5,13 +5,15 @@
 //   --params-file FILE      ROS 2 params file; repeatable, later files override earlier ones
 //   -p KEY:=VALUE           override (also --param); YAML-typed value; applied after all files
 //   --dds-profile FILE      Fast DDS XML profile (checked to exist; applied by the DDS layer)
+//   --security KEYSTORE     DDS Security with the keystore's enclave of this node (dds/security.hpp)
+//   --enclave NAME          that enclave, if not the node's fully qualified name
 //   --help, -h              usage, flags and the parameter table, exit 0
 // plus the service's own flags (CommandLine). ROS 2 spellings are accepted too: --ros-args and
 // "--" are skipped, -r __ns:=NS and -r __node:=NAME set the namespace and name.
 //
 // A service's main:
-//   struct ControllerParams { ...; static config::Schema schema(); static ControllerParams from(const config::ParameterSet&); };
-//   int main(int argc, char** argv) {
+//   struct ControllerParams { ...; static config::Schema schema(); static ControllerParams from(const
+//   config::ParameterSet&); }; int main(int argc, char** argv) {
 //     auto [args, params] = config::parse_or_exit<ControllerParams>(argc, argv);  // exits 2 on bad input, 0 on --help
 //     ... create the DDS node from args.ns / args.name / args.dds_profile ...
 #pragma once
@@ -75,6 +77,8 @@ struct Parameters {
   std::string ns = "/";
   std::string name;
   std::string dds_profile;  // "" when not given
+  std::string security_keystore;  // --security KEYSTORE; "" when not given (no DDS Security)
+  std::string security_enclave;   // --enclave NAME; "" = the node's fully qualified name
   std::vector<std::string> params_files;
   ParameterSet values;
   bool help = false;  // --help was given: nothing else was parsed or loaded

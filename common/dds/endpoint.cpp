@@ -178,7 +178,9 @@ WriterEndpoint::WriterEndpoint(std::shared_ptr<NodeCore> node, std::string topic
   fdds::Topic* topic = node_->topic(topic_name_, type);
   const fdds::StatusMask mask = fdds::StatusMask::publication_matched() << fdds::StatusMask::offered_incompatible_qos();
   writer_ = node_->publisher()->create_datawriter(topic, qos_.writer_qos(), listener_.get(), mask);
-  if (!writer_) throw std::runtime_error("cannot create a DDS writer on " + topic_name_ + " (" + qos_.describe() + ")");
+  if (!writer_)
+    throw std::runtime_error("cannot create a DDS writer on " + topic_name_ + " (" + qos_.describe() + ")" +
+                             node_->refusal_hint());
 }
 
 WriterEndpoint::~WriterEndpoint()
@@ -240,7 +242,9 @@ ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic
   fdds::StatusMask mask = fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos();
   if (has_callback) mask << fdds::StatusMask::data_available();
   reader_.store(node_->subscriber()->create_datareader(topic, qos_.reader_qos(), listener_.get(), mask));
-  if (!reader_.load()) throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")");
+  if (!reader_.load())
+    throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")" +
+                             node_->refusal_hint());
 }
 
 ReaderEndpoint::~ReaderEndpoint()

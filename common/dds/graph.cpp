@@ -73,9 +73,8 @@ class Graph::Impl : public fdds::DomainParticipantListener {
   explicit Impl(const Node& node)
   {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    // The node loaded the profile into the factory's default participant QoS already.
-    fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-    qos.name(node.fully_qualified_name() + "/_graph");
+    // The node's profile and, on a secure domain, its identity.
+    const fdds::DomainParticipantQos qos = node.participant_qos(node.fully_qualified_name() + "/_graph");
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(node.domain_id()), qos, this,
                                                fdds::StatusMask::none());
     if (!participant_)

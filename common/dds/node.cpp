@@ -1,5 +1,6 @@
 #include "dds/node.hpp"
 
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -34,12 +35,11 @@ int resolve_domain_id(int requested)
 
 }  // namespace
 
-NodeCore::NodeCore(int domain_id, const std::string& participant_name)
+NodeCore::NodeCore(int domain_id, const fdds::DomainParticipantQos& qos)
+    : secure_(eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(qos.properties(), "dds.sec.auth.plugin") !=
+              nullptr)
 {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  // The profile's QoS arrives only through the factory's default (see profile.hpp).
-  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  qos.name(participant_name);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
   if (!participant_) throw std::runtime_error("Fast DDS could not create a participant on domain " + std::to_string(domain_id));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
@@ -91,7 +91,29 @@ Node::Node(NodeOptions options) : options_(std::move(options))
   }
   options_.domain_id = resolve_domain_id(options_.domain_id);
   profile_ = load_profile(options_.profile_file);
-  core_ = std::make_shared<NodeCore>(options_.domain_id, fully_qualified_name());
+  if (!options_.security_keystore.empty()) {
+    if (options_.security_enclave.empty()) options_.security_enclave = fully_qualified_name();
+    security_ = check_enclave(options_.security_keystore, options_.security_enclave);
+  }
+  try {
+    core_ = std::make_shared<NodeCore>(options_.domain_id, participant_qos(fully_qualified_name()));
+  } catch (const std::runtime_error&) {
+    if (!security_) throw;
+    // The files passed check_enclave(): what Fast DDS refused is their content (a permissions
+    // document for another subject, out of its validity, a governance it cannot parse).
+    throw InputError(
+        options_.security_keystore + "/enclaves" + security_->enclave, "--security", 0,
+        "Fast DDS refused a participant with this enclave's governance or permissions (its log above says why)");
+  }
+}
+
+fdds::DomainParticipantQos Node::participant_qos(const std::string& participant_name) const
+{
+  // The profile's QoS arrives only through the factory's default (see profile.hpp).
+  fdds::DomainParticipantQos qos = fdds::DomainParticipantFactory::get_instance()->get_default_participant_qos();
+  qos.name(participant_name);
+  if (security_) enable_security(qos, *security_);
+  return qos;
 }
 
 Node::~Node() = default;

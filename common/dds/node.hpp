@@ -5,11 +5,13 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dds/message_types.hpp"
 #include "dds/publisher.hpp"
 #include "dds/sample_rejections.hpp"
+#include "dds/security.hpp"
 #include "dds/subscription.hpp"
 
 namespace curvetrack::dds {
@@ -19,12 +21,15 @@ struct NodeOptions {
   std::string ns = "/";       // namespace, e.g. "/uav1"
   int domain_id = -1;         // DDS domain; -1: ROS_DOMAIN_ID from the environment, else 0
   std::string profile_file;   // Fast DDS XML profile; empty: see load_profile()
+  std::string security_keystore = "";  // DDS Security keystore (deploy/security/make-keystore.sh); empty: off
+  std::string security_enclave = "";   // its enclave; empty: the fully qualified node name
 };
 
 class Node {
  public:
-  // Throws curvetrack::InputError for a bad name, namespace, domain or profile file, and
-  // std::runtime_error if Fast DDS cannot create the participant.
+  // Throws curvetrack::InputError for a bad name, namespace, domain, profile file or keystore
+  // (dds/security.hpp; also when Fast DDS refuses the enclave's files), and std::runtime_error if
+  // Fast DDS cannot create the participant.
   explicit Node(NodeOptions options);
   ~Node();
   Node(const Node&) = delete;
@@ -35,6 +40,10 @@ class Node {
   std::string fully_qualified_name() const;  // "/uav1/controller"
   int domain_id() const { return options_.domain_id; }
   const std::string& profile() const { return profile_; }
+  // The QoS of a participant of this node (the node's own, a Graph's): the loaded profile, the
+  // name, and DDS Security when the node has a keystore.
+  eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& participant_name) const;
+  bool secure() const { return security_.has_value(); }
 
   // "state" -> "/uav1/state"; "/clock" stays. Throws InputError for an invalid name.
   std::string resolve_topic_name(const std::string& name) const;
@@ -79,6 +88,7 @@ class Node {
  private:
   NodeOptions options_;
   std::string profile_;
+  std::optional<EnclaveFiles> security_;
   std::shared_ptr<NodeCore> core_;
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -19,7 +20,8 @@ namespace curvetrack::dds {
 
 class NodeCore {
  public:
-  NodeCore(int domain_id, const std::string& participant_name);
+  // Throws std::runtime_error if Fast DDS cannot create the participant.
+  NodeCore(int domain_id, const eprosima::fastdds::dds::DomainParticipantQos& qos);
   ~NodeCore();
   NodeCore(const NodeCore&) = delete;
   NodeCore& operator=(const NodeCore&) = delete;
@@ -28,6 +30,13 @@ class NodeCore {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   const std::shared_ptr<SampleRejections>& rejections() const { return rejections_; }
+  // With DDS Security on, access control refuses endpoints the enclave's permissions do not
+  // allow: what an endpoint's error says then.
+  std::string refusal_hint() const
+  {
+    return secure_ ? "; DDS Security is on: do the enclave's permissions allow it? (deploy/security/permissions.txt)"
+                   : "";
+  }
 
   // The DDS topic for a resolved ROS name ("/uav1/state" -> "rt/uav1/state"), created on first
   // use with its type registered. Throws std::runtime_error if the name is taken by another type.
@@ -36,6 +45,7 @@ class NodeCore {
  private:
   std::mutex mutex_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  bool secure_ = false;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;

@@ -8,6 +8,8 @@ dds::NodeOptions node_options(const config::Parameters& args)
   options.name = args.name;
   options.ns = args.ns;
   options.profile_file = args.dds_profile;
+  options.security_keystore = args.security_keystore;
+  options.security_enclave = args.security_enclave;
   return options;
 }
 

@@ -1,4 +1,4 @@
-// The DDS node options a service was started with (--ns, --name, --dds-profile).
+// The DDS node options a service was started with (--ns, --name, --dds-profile, --security, --enclave).
 #pragma once
 
 #include "config/command_line.hpp"

@@ -34,6 +34,7 @@ services:
     host: ground
     executable: fast-discovery-server
     dds_profile: ""                # its own transports; it listens on the ground end of the link
+    security: false                # a Fast DDS tool: no --security (a secure domain needs its own set-up)
     args: [-i, 0, -l, 10.231.0.1, -p, 11811]
   - name: planner
     host: ground

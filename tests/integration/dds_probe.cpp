@@ -11,7 +11,7 @@
 // Options: --types all|Name,Name  --qos sensor|reliable|latched|samples|durable  --seed N  --count N
 //          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
 //          --expect-incompatible  --stay
-//          --dds-profile FILE
+//          --dds-profile FILE  --security KEYSTORE --enclave NAME (DDS Security with that identity)
 //          talk only: --topic NAME (one type: publish on NAME instead of the type's name)
 //                     --stamp-nanosec N (header.stamp.nanosec of every sample: N >= 1e9 makes a
 //                     malformed sample, as a hostile participant could send)
@@ -61,6 +61,8 @@ struct Options {
   bool expect_incompatible = false;
   bool stay = false;
   std::string profile;
+  std::string keystore;  // DDS Security, as a service's --security KEYSTORE --enclave NAME
+  std::string enclave;
   std::string topic;
   long stamp_nanosec = -1;  // -1: as make_sample made it
   std::string absurd;       // "": as make_sample made it
@@ -74,7 +76,8 @@ struct Options {
 const char* const kUsage =
     "usage: curvetrack-dds-probe talk|listen [--types all|A,B] [--qos sensor|reliable|latched|samples|durable] "
     "[--seed N] [--count N] [--ns NS] [--wait-subscribers N] [--wait-publishers N] [--go-file FILE] [--timeout-ms N] "
-    "[--expect-incompatible] [--stay] [--dds-profile FILE] [--topic NAME] [--stamp-nanosec N]\n"
+    "[--expect-incompatible] [--stay] [--dds-profile FILE] [--security KEYSTORE --enclave NAME] [--topic NAME] "
+    "[--stamp-nanosec N]\n"
     "[--absurd position|code|oversized]\n"
     "       curvetrack-dds-probe fuzz --target TYPE:TOPIC[:READERS] ... [--seed N] [--count N] [--timeout-ms N]\n";
 
@@ -127,6 +130,10 @@ Options parse(int argc, char** argv)
     else if (a == "--expect-incompatible") o.expect_incompatible = true;
     else if (a == "--stay") o.stay = true;
     else if (a == "--dds-profile") o.profile = value(i);
+    else if (a == "--security")
+      o.keystore = value(i);
+    else if (a == "--enclave")
+      o.enclave = value(i);
     else if (a == "--topic")
       o.topic = value(i);
     else if (a == "--stamp-nanosec")
@@ -413,7 +420,7 @@ int main(int argc, char** argv)
     dds::Node node(dds::NodeOptions{o.mode == "talk"   ? "talker"
                                     : o.mode == "fuzz" ? "fuzzer"
                                                        : "listener",
-                                    o.ns, -1, o.profile});
+                                    o.ns, -1, o.profile, o.keystore, o.enclave});
     const int rc = o.mode == "talk" ? talk(o, node) : o.mode == "fuzz" ? fuzz(o, node) : listen(o, node);
     say("exiting");
     return rc;

@@ -7,7 +7,8 @@
 # controller and estimator. Not run by ctest: a measurement (KEEP_LOGS=DIR keeps the logs).
 # RECORD=1 also records /uav1 (everything but the IRL samples) with curvetrack-recorder, started
 # first; SIM_ARGS adds sim arguments (e.g. "-p wait_for_recorder:=recorder"). The recorder's
-# per-topic counts are printed after the summary.
+# per-topic counts are printed after the summary. SECURITY=KEYSTORE runs every service with DDS
+# Security (--security KEYSTORE, deploy/security/make-keystore.sh); bench_security.sh compares.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../../.." && pwd)
@@ -25,19 +26,25 @@ cleanup() {
 }
 trap cleanup EXIT
 export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$(( ($$ % 100) + 100 ))}
+secure=""
+[ -n "${SECURITY:-}" ] && secure="--security $SECURITY"
 recorder_pid=""
 if [ "${RECORD:-0}" = 1 ]; then
-  "$bin/curvetrack-recorder" -o "$out/run.mcap" --namespaces /uav1 --deny /uav1/learning/samples >"$out/recorder.log" 2>&1 &
+  # shellcheck disable=SC2086
+  "$bin/curvetrack-recorder" $secure -o "$out/run.mcap" --namespaces /uav1 --deny /uav1/learning/samples >"$out/recorder.log" 2>&1 &
   recorder_pid=$!
   sleep 1
 fi
-"$bin/curvetrack-planner" --ns /uav1 -p path_file:="$repo/deploy/paths/training.yaml" >"$out/planner.log" 2>&1 &
+# shellcheck disable=SC2086
+"$bin/curvetrack-planner" $secure --ns /uav1 -p path_file:="$repo/deploy/paths/training.yaml" >"$out/planner.log" 2>&1 &
 pids="$pids $!"
-"$bin/curvetrack-controller" --ns /uav1 -p use_sim_time:=true -p kind:=irl \
+# shellcheck disable=SC2086
+"$bin/curvetrack-controller" $secure --ns /uav1 -p use_sim_time:=true -p kind:=irl \
     -p policy_file:="$repo/deploy/policies/default.yaml" >"$out/controller.log" 2>&1 &
 pids="$pids $!"
 if [ "$with_estimator" = 1 ]; then
-  "$bin/curvetrack-estimator" --ns /uav1 -p use_sim_time:=true -p publish_mode:=clock >"$out/estimator.log" 2>&1 &
+  # shellcheck disable=SC2086
+  "$bin/curvetrack-estimator" $secure --ns /uav1 -p use_sim_time:=true -p publish_mode:=clock >"$out/estimator.log" 2>&1 &
   pids="$pids $!"
   state="-p publish_state:=false"
 else
@@ -46,10 +53,10 @@ fi
 # shellcheck disable=SC2086
 # The training path's box (14 <= u_v <= 24) needs an airframe that holds 14 m/s: the 7 kg variant
 # (the published 13.5 kg one sinks at the box minimum and reaches the ground after ~200 s).
-"$bin/curvetrack-sim" --ns /uav1 -p mode:=lockstep -p model:="$model" $state -p max_steps:="$steps" \
+"$bin/curvetrack-sim" $secure --ns /uav1 -p mode:=lockstep -p model:="$model" $state -p max_steps:="$steps" \
     -p fixed_wing.mass:=7 -p fixed_wing.airspeed_min:=11 \
     -p summary_file:="$out/summary.yaml" ${SIM_ARGS:-} >"$out/sim.log" 2>&1
-echo "model: $model  estimator: $with_estimator  steps: $steps  (ROS_DOMAIN_ID $ROS_DOMAIN_ID)"
+echo "model: $model  estimator: $with_estimator  steps: $steps  security: ${SECURITY:+on}${SECURITY:-off}  (ROS_DOMAIN_ID $ROS_DOMAIN_ID)"
 cat "$out/summary.yaml"
 # Thread wake-ups (voluntary context switches of all threads, start-up included) per step: what a
 # lockstep step costs besides computation.
