@@ -89,7 +89,8 @@ StorePtr store_of(const std::string& ca_file)
 {
   X509Ptr ca = load_certificate(ca_file);
   StorePtr store(X509_STORE_new());
-  if (!store || X509_STORE_add_cert(store.get(), ca.get()) != 1) bad(ca_file, "cannot be used as a CA: " + openssl_errors());
+  if (!store || X509_STORE_add_cert(store.get(), ca.get()) != 1)
+    bad(ca_file, "cannot be used as a CA: " + openssl_errors());
   return store;
 }
 

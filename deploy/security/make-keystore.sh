@@ -4,7 +4,7 @@
 #
 #   deploy/security/make-keystore.sh [--vehicles /uav1,/uav2] [--days N] [--table FILE] KEYSTORE
 #
-# KEYSTORE (must not exist yet, or be empty) gets, in the layout ROS 2's SROS2 uses:
+# KEYSTORE (must not exist yet, or be empty) gets, in a layout like that of ROS 2's SROS2 keystores:
 #   public/identity_ca.cert.pem     the identity CA: signs every participant's certificate
 #   public/permissions_ca.cert.pem  the permissions CA: signs governance and permissions documents
 #   public/governance.xml, .p7s     the domain's rules (below), signed as S/MIME
@@ -43,7 +43,7 @@ while [ $# -gt 0 ]; do
     --vehicles) [ $# -ge 2 ] || usage; vehicles=$2; shift 2 ;;
     --days) [ $# -ge 2 ] || usage; days=$2; shift 2 ;;
     --table) [ $# -ge 2 ] || usage; table=$2; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "make-keystore.sh: unknown option '$1'" >&2; usage ;;
     *) [ -z "$keystore" ] || usage; keystore=$1; shift ;;
   esac

@@ -12,8 +12,9 @@
 //          --ns NS  --wait-subscribers N  --wait-publishers N  --go-file FILE  --timeout-ms N
 //          --expect-incompatible  --stay
 //          --dds-profile FILE  --security KEYSTORE --enclave NAME (DDS Security with that identity)
-//          talk only: --topic NAME (one type: publish on NAME instead of the type's name)
-//                     --stamp-nanosec N (header.stamp.nanosec of every sample: N >= 1e9 makes a
+//          --topic NAME (one type: publish on / listen to NAME instead of the type's name; a
+//                        listener prints MISMATCH for any other participant's sample there)
+//          talk only: --stamp-nanosec N (header.stamp.nanosec of every sample: N >= 1e9 makes a
 //                     malformed sample, as a hostile participant could send)
 //                     --absurd position|code|oversized (finite but absurd values: x = 1e300, an
 //                     undefined status/kind/level code, 20000 waypoints/control points/weights)
@@ -353,18 +354,20 @@ int listen(const Options& o, dds::Node& node)
     const std::string type = std::string(dds::MessageTraits<Msg>::kName);
     if (!wanted(o, type)) return;
     equal[type] = 0;
-    readers.push_back(node.create_subscription<Msg>(type, preset(o.qos), [&, type](const Msg& msg, const dds::MessageInfo&) {
-      std::lock_guard<std::mutex> lock(mutex);
-      const int k = equal[type];
-      if (msg == curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k))) {
-        say("equal " + type + " " + std::to_string(k));
-        equal[type] = k + 1;
-      } else {
-        say("MISMATCH " + type + " " + std::to_string(k));
-        mismatch = true;
-      }
-      cv.notify_all();
-    }));
+    const std::string topic = o.topic.empty() ? type : o.topic;
+    readers.push_back(
+        node.create_subscription<Msg>(topic, preset(o.qos), [&, type](const Msg& msg, const dds::MessageInfo&) {
+          std::lock_guard<std::mutex> lock(mutex);
+          const int k = equal[type];
+          if (msg == curvetrack::test::make_sample<Msg>(o.seed + static_cast<uint32_t>(k))) {
+            say("equal " + type + " " + std::to_string(k));
+            equal[type] = k + 1;
+          } else {
+            say("MISMATCH " + type + " " + std::to_string(k));
+            mismatch = true;
+          }
+          cv.notify_all();
+        }));
   });
   if (readers.empty()) usage_error("--types selects no known type");
   say("listening");

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "config/command_line.hpp"
 #include "temp_file.hpp"
 
@@ -123,6 +125,23 @@ TEST(CommandLine, DdsProfileIsRecorded)
 {
   const std::string xml = write_temp_file("profile.xml", "<profiles/>\n");
   EXPECT_EQ(parse({"--dds-profile", xml}, schema()).dds_profile, xml);
+}
+
+TEST(CommandLine, SecurityKeystoreAndEnclaveAreRecorded)
+{
+  const std::string keystore = std::filesystem::path(write_temp_file("keystore.marker", "")).parent_path() / "keystore";
+  std::filesystem::create_directories(keystore);
+  const Parameters p = parse({"--security", keystore, "--enclave", "/uav1/planner"}, schema());
+  EXPECT_EQ(p.security_keystore, keystore);
+  EXPECT_EQ(p.security_enclave, "/uav1/planner");
+  EXPECT_EQ(parse({}, schema()).security_keystore, "");
+  // A keystore that is not there is bad input before any DDS entity exists.
+  const InputError e = error_of({"--security", keystore + "/missing"});
+  EXPECT_EQ(e.file(), keystore + "/missing");
+  EXPECT_EQ(e.key(), "--security");
+  EXPECT_NE(std::string(e.what()).find("make-keystore.sh"), std::string::npos) << e.what();
+  std::string target;
+  EXPECT_THROW(CommandLine().add_option("--security", "K", "", &target), std::logic_error);  // every service's flag
 }
 
 TEST(CommandLine, ServiceFlagsAndPositionals)

@@ -122,7 +122,7 @@ class Security : public ::testing::Test {
   // A copy of the keystore to spoil.
   static std::string copy_keystore(const std::string& name)
   {
-    const std::string copy = dir() + "/" + name;
+    std::string copy = dir() + "/" + name;
     std::filesystem::remove_all(copy);
     std::filesystem::copy(keystore(), copy, std::filesystem::copy_options::recursive);
     return copy;
@@ -138,8 +138,8 @@ class Security : public ::testing::Test {
 
 TEST_F(Security, TheKeystoreHasOneSignedIdentityPerServiceAndLeastPrivilege)
 {
-  for (const char* enclave : {"uav1/planner", "uav1/estimator", "uav1/controller", "uav1/sim", "learner", "recorder",
-                              "topic"})
+  for (const char* enclave :
+       {"uav1/planner", "uav1/estimator", "uav1/controller", "uav1/sim", "learner", "recorder", "topic"})
     for (const char* file : {"cert.pem", "key.pem", "permissions.xml", "permissions.p7s"})
       EXPECT_TRUE(std::filesystem::is_regular_file(keystore() + "/enclaves/" + enclave + "/" + file))
           << enclave << "/" << file;
@@ -169,37 +169,56 @@ TEST_F(Security, TheKeystoreHasOneSignedIdentityPerServiceAndLeastPrivilege)
 // The secure flight against the plain one, with a stranger (no credentials) on the domain all along.
 TEST_F(Security, SecureLockstepFlightIsThePlainFlightAndStrangersGetNothing)
 {
-  if (const auto why = missing_executable({"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller",
-                                           "curvetrack-sim", "curvetrack-recorder", "curvetrack-topic",
-                                           "curvetrack-dds-probe"});
+  if (const auto why =
+          missing_executable({"curvetrack-planner", "curvetrack-estimator", "curvetrack-controller", "curvetrack-sim",
+                              "curvetrack-recorder", "curvetrack-topic", "curvetrack-dds-probe"});
       !why.empty())
     GTEST_SKIP() << why;
   const std::string flight = kRepo + "/deploy/launch/fly_fixed_wing.yaml";
+  // A reader of /uav1/state that does not wait for discovery: any state it gets is a MISMATCH
+  // line. On the plain domain it reads the flight's states.
+  const auto state_reader = [] {
+    return start({bin("curvetrack-dds-probe"), "listen", "--types", "VehicleState", "--topic", "state", "--ns", "/uav1",
+                  "--qos", "durable", "--timeout-ms", "600000"});
+  };
+  auto plain_reader = state_reader();
+  ASSERT_TRUE(plain_reader->wait_for_output("listening", 30s)) << plain_reader->describe();
   auto plain = start({kLauncher, flight, "duration:=10", "record:=" + dir() + "/plain.mcap"});
   ASSERT_EQ(plain->wait_for_exit(180s), std::optional<int>(0)) << plain->describe();
+  EXPECT_EQ(plain_reader->wait_for_exit(60s), std::optional<int>(1)) << plain_reader->describe();
+  EXPECT_NE(plain_reader->output().find("MISMATCH VehicleState"), std::string::npos) << plain_reader->describe();
 
-  // Strangers without credentials: a reader of /uav1/state (its type given: discovery tells it
-  // nothing) and a writer of a latched policy for the controller. And an authenticated reader.
-  auto stranger_echo = start({bin("curvetrack-topic"), "echo", "/uav1/state", "--type", "curvetrack_msgs/msg/VehicleState"});
+  // Strangers without credentials: two readers of /uav1/state (the probe's, and curvetrack-topic's
+  // with the type given, as discovery tells it nothing) and a writer of a latched policy for the
+  // controller. And an authenticated reader.
+  auto stranger_reader = state_reader();
+  ASSERT_TRUE(stranger_reader->wait_for_output("listening", 30s)) << stranger_reader->describe();
+  auto stranger_echo =
+      start({bin("curvetrack-topic"), "echo", "/uav1/state", "--type", "curvetrack_msgs/msg/VehicleState"});
   auto stranger_policy = start({bin("curvetrack-dds-probe"), "talk", "--types", "Policy", "--topic", "learning/policy",
                                 "--ns", "/uav1", "--qos", "latched", "--stay"});
   auto operator_echo =
       start({bin("curvetrack-topic"), "echo", "/uav1/state", "--count", "1", "--security", keystore()});
   ASSERT_TRUE(stranger_policy->wait_for_output("published Policy", 30s)) << stranger_policy->describe();
 
-  auto secure = start({kLauncher, "--security", keystore(), flight, "duration:=10",
-                       "record:=" + dir() + "/secure.mcap"});
+  auto secure =
+      start({kLauncher, "--security", keystore(), flight, "duration:=10", "record:=" + dir() + "/secure.mcap"});
   ASSERT_EQ(secure->wait_for_exit(240s), std::optional<int>(0)) << secure->describe();
   EXPECT_NE(secure->output().find("--security " + keystore()), std::string::npos) << secure->output();
 
   // The authenticated reader got a state during the flight; the stranger, started before it, none.
   ASSERT_EQ(operator_echo->wait_for_exit(60s), std::optional<int>(0)) << operator_echo->describe();
   EXPECT_NE(operator_echo->output().find("header:"), std::string::npos) << operator_echo->describe();
+  ASSERT_TRUE(stranger_reader->running()) << stranger_reader->describe();
+  EXPECT_EQ(stranger_reader->output().find("VehicleState"), std::string::npos)
+      << "a participant without credentials read /uav1/state:\n"
+      << stranger_reader->describe();
   ASSERT_TRUE(stranger_echo->running()) << stranger_echo->describe();
   stranger_echo->signal(SIGINT);
   stranger_echo->wait_for_exit(10s);
   EXPECT_EQ(stranger_echo->output().find("header:"), std::string::npos)
-      << "a participant without credentials read /uav1/state:\n" << stranger_echo->describe();
+      << "a participant without credentials read /uav1/state:\n"
+      << stranger_echo->describe();
   // The controller never heard of the stranger's policy (it logs every policy it is offered).
   for (const std::string& out : {secure->output(), secure->errors()})
     EXPECT_EQ(out.find("learning/policy rejected"), std::string::npos) << out;
@@ -222,8 +241,8 @@ TEST_F(Security, SecureLockstepFlightIsThePlainFlightAndStrangersGetNothing)
   EXPECT_EQ(summary(secure->output()), summary(plain->output()));
   const auto a = payloads(dir() + "/plain.mcap");
   const auto b = payloads(dir() + "/secure.mcap");
-  for (const char* topic : {"/uav1/sim/truth", "/uav1/state", "/uav1/control/command", "/uav1/control/tracking",
-                            "/uav1/mission/path"}) {
+  for (const char* topic :
+       {"/uav1/sim/truth", "/uav1/state", "/uav1/control/command", "/uav1/control/tracking", "/uav1/mission/path"}) {
     ASSERT_TRUE(a.count(topic)) << topic;
     ASSERT_TRUE(b.count(topic)) << topic;
     if (std::string(topic) != "/uav1/control/tracking" && std::string(topic) != "/uav1/mission/path") {
@@ -234,8 +253,10 @@ TEST_F(Security, SecureLockstepFlightIsThePlainFlightAndStrangersGetNothing)
     while (first < a.at(topic).size() && first < b.at(topic).size() &&
            same_sample(a.at(topic)[first], b.at(topic)[first]))
       ++first;
-    EXPECT_EQ(first, a.at(topic).size()) << topic << ": the secure flight's samples differ from the plain flight's from sample "
-                                         << first << ": " << hex(a.at(topic), first) << " vs " << hex(b.at(topic), first);
+    EXPECT_EQ(first, a.at(topic).size()) << topic
+                                         << ": the secure flight's samples differ from the plain flight's from sample "
+                                         << first << ": " << hex(a.at(topic), first) << " vs "
+                                         << hex(b.at(topic), first);
   }
   // The recorder records what is on the domain: no policy but the controller's own reached it.
   EXPECT_EQ(b.count("/uav1/learning/policy"), 0u);
@@ -247,8 +268,8 @@ TEST_F(Security, ValidIdentityWithoutWritePermissionCannotWriteTheCommand)
 {
   if (const auto why = missing_executable({"curvetrack-dds-probe"}); !why.empty()) GTEST_SKIP() << why;
   const auto talk = [&](const std::string& enclave) {
-    return start({bin("curvetrack-dds-probe"), "talk", "--types", "ControlCommand", "--topic", "control/command", "--ns",
-                  "/uav1", "--qos", "durable", "--security", keystore(), "--enclave", enclave});
+    return start({bin("curvetrack-dds-probe"), "talk", "--types", "ControlCommand", "--topic", "control/command",
+                  "--ns", "/uav1", "--qos", "durable", "--security", keystore(), "--enclave", enclave});
   };
   auto planner = talk("/uav1/planner");
   const auto rc = planner->wait_for_exit(60s);
@@ -330,7 +351,7 @@ namespace {
 struct Grant {
   std::string enclave;
   bool publish = false;
-  std::string topic;  // a ROS 2 name or a pattern ("/*")
+  std::string topic;      // a ROS 2 name or a pattern ("/*")
   std::string only_with;  // the parameter that makes the endpoint exist; "": always
   int line = 0;
 };
@@ -417,9 +438,8 @@ TEST_F(Security, ThePermissionsTableIsTheEndpointsTheServicesCreate)
     graph.wait_for_change(generation, 1000ms);
   }
   for (const auto& [enclave, publish, topic] : seen)
-    EXPECT_TRUE(granted(enclave, publish, topic))
-        << enclave << (publish ? " publishes " : " subscribes to ") << topic
-        << ", which deploy/security/permissions.txt does not grant";
+    EXPECT_TRUE(granted(enclave, publish, topic)) << enclave << (publish ? " publishes " : " subscribes to ") << topic
+                                                  << ", which deploy/security/permissions.txt does not grant";
   for (const Grant* g : missing)
     ADD_FAILURE() << "deploy/security/permissions.txt:" << g->line << ": " << g->enclave
                   << (g->publish ? " publish " : " subscribe ") << g->topic << ": the service has no such endpoint";
@@ -443,11 +463,12 @@ TEST_F(Security, TheLauncherPassesTheKeystoreToEveryService)
   EXPECT_EQ(services, 5) << dry->output();  // planner, estimator, controller, recorder, sim
 
   const std::string file = dir() + "/secure_launch.yaml";
-  std::ofstream(file) << "security: keystore\n"
-                         "services:\n"
-                         "  - {name: planner, executable: curvetrack-planner, namespace: /uav1}\n"
-                         "  - {name: other, executable: curvetrack-estimator, namespace: /uav1, security: false}\n"
-                         "  - {name: probe, executable: curvetrack-controller, namespace: /uav1, enclave: /uav1/planner}\n";
+  std::ofstream(file)
+      << "security: keystore\n"
+         "services:\n"
+         "  - {name: planner, executable: curvetrack-planner, namespace: /uav1}\n"
+         "  - {name: other, executable: curvetrack-estimator, namespace: /uav1, security: false}\n"
+         "  - {name: probe, executable: curvetrack-controller, namespace: /uav1, enclave: /uav1/planner}\n";
   auto from_file = start({kLauncher, "--dry-run", file});
   ASSERT_EQ(from_file->wait_for_exit(60s), std::optional<int>(0)) << from_file->describe();
   const std::string out = from_file->output();
