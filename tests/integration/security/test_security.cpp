@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -232,31 +233,48 @@ TEST_F(Security, SecureLockstepFlightIsThePlainFlightAndStrangersGetNothing)
   };
   EXPECT_EQ(policy_lines(secure->output() + secure->errors()), policy_lines(plain->output() + plain->errors()));
 
-  // Identical results: the summary line and every sample of the loop.
-  const auto summary = [](const std::string& out) {
-    const auto at = out.find("summary (sim");
+  // Identical results: the summary line, the final state to the last digit, and every sample of
+  // the loop.
+  const auto line_of = [](const std::string& out, const std::string& key) {
+    const auto at = out.find(key);
     return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
   };
-  EXPECT_FALSE(summary(plain->output()).empty()) << plain->output();
-  EXPECT_EQ(summary(secure->output()), summary(plain->output()));
+  for (const char* key : {"summary (sim", "final: {"}) {
+    EXPECT_FALSE(line_of(plain->output(), key).empty()) << plain->output();
+    EXPECT_EQ(line_of(secure->output(), key), line_of(plain->output(), key));
+  }
   const auto a = payloads(dir() + "/plain.mcap");
   const auto b = payloads(dir() + "/secure.mcap");
   for (const char* topic :
        {"/uav1/sim/truth", "/uav1/state", "/uav1/control/command", "/uav1/control/tracking", "/uav1/mission/path"}) {
     ASSERT_TRUE(a.count(topic)) << topic;
     ASSERT_TRUE(b.count(topic)) << topic;
+    const auto& plain_samples = a.at(topic);
+    const auto& secure_samples = b.at(topic);
+    const bool volatile_stream =
+        std::string(topic) == "/uav1/sim/truth" || std::string(topic) == "/uav1/control/tracking";
     if (std::string(topic) != "/uav1/control/tracking" && std::string(topic) != "/uav1/mission/path") {
-      EXPECT_EQ(a.at(topic).size(), 500u) << topic;
+      EXPECT_EQ(plain_samples.size(), 500u) << topic;
     }
-    EXPECT_EQ(b.at(topic).size(), a.at(topic).size()) << topic;
+    // The sim starts once its Graph participant sees the recorder's readers. With security each
+    // writer's match with the recorder completes after its own handshake with it, so a volatile
+    // stream's first samples can be written before that (seen once in about 20 loaded runs): the
+    // secure recording then starts later on that topic, and what it holds must be the plain
+    // flight's samples from there on. Durable streams (state, command, path) are complete.
+    ASSERT_LE(secure_samples.size(), plain_samples.size()) << topic;
+    const std::size_t skipped = plain_samples.size() - secure_samples.size();
+    if (!volatile_stream) {
+      EXPECT_EQ(skipped, 0u) << topic;
+    } else {
+      EXPECT_LT(skipped, plain_samples.size() / 2) << topic;
+      if (skipped > 0)
+        std::cout << "[ note ] " << topic << ": the secure recording starts " << skipped << " samples later\n";
+    }
     std::size_t first = 0;
-    while (first < a.at(topic).size() && first < b.at(topic).size() &&
-           same_sample(a.at(topic)[first], b.at(topic)[first]))
-      ++first;
-    EXPECT_EQ(first, a.at(topic).size()) << topic
-                                         << ": the secure flight's samples differ from the plain flight's from sample "
-                                         << first << ": " << hex(a.at(topic), first) << " vs "
-                                         << hex(b.at(topic), first);
+    while (first < secure_samples.size() && same_sample(plain_samples[skipped + first], secure_samples[first])) ++first;
+    EXPECT_EQ(first, secure_samples.size())
+        << topic << ": the secure flight's samples differ from the plain flight's from sample " << skipped + first
+        << ": " << hex(plain_samples, skipped + first) << " vs " << hex(secure_samples, first);
   }
   // The recorder records what is on the domain: no policy but the controller's own reached it.
   EXPECT_EQ(b.count("/uav1/learning/policy"), 0u);
