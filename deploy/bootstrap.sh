@@ -38,10 +38,12 @@ log() { [ "$quiet" = 1 ] || echo "[bootstrap] $*"; }
 
 # Debian 12 packages: build tools, Fast DDS 2.9.1 and its code generator, the libraries, the test
 # frameworks, and what the launcher, the report, the sweep's figures and the MCAP reader check use;
+# OpenSSL for DDS Security (the keystore checks, deploy/security/make-keystore.sh);
 # Cyclone DDS for the other-vendor interop test.
 packages=(
   build-essential cmake pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libssl-dev openssl
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-yaml python3-matplotlib
