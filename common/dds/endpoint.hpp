@@ -79,7 +79,7 @@ class EndpointBase {
 
  protected:
   EndpointBase(std::string topic_name, QosPreset qos)
-      : status_(std::make_shared<EndpointStatus>()), topic_name_(std::move(topic_name)), qos_(std::move(qos))
+      : status_(std::make_shared<EndpointStatus>()), topic_name_(std::move(topic_name)), qos_(qos)
   {
   }
   ~EndpointBase() = default;
