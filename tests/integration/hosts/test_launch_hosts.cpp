@@ -269,6 +269,40 @@ TEST(LaunchHosts, AnSshHostGetsItsFilesAndItsSignals)
   EXPECT_EQ(p->errors().find("did not stop"), std::string::npos) << p->errors();
 }
 
+// An executable that the ssh host does not have is bad input found there: exit 2 naming the service,
+// the executable and the host, and nothing is started (the stand-in for ssh as above).
+TEST(LaunchHosts, AnExecutableMissingOnAnSshHostIsRefusedWithExit2AndNothingStarts)
+{
+  LaunchDir d;
+  std::filesystem::create_directories(d.dir + "/fakebin");
+  std::filesystem::create_directories(d.dir + "/remote");
+  d.write("fakebin/ssh", "#!/bin/sh\nwhile [ $# -gt 1 ]; do shift; done\nexec sh -c \"$1\"\n", true);
+  const std::string marker = d.dir + "/started";
+  const std::string file =
+      d.write("launch.yaml", "hosts:\n  ground: {ssh: pilot@ground, workdir: " + d.dir +
+                                 "/remote}\nservices:\n"
+                                 "  - {name: present, host: ground, executable: /bin/sh, args: [-c, 'touch " +
+                                 marker +
+                                 "']}\n"
+                                 "  - {name: learner, host: ground, executable: curvetrack-no-such-tool}\n"
+                                 "  - {name: absent, host: ground, executable: " +
+                                 d.dir + "/remote/no-such-file}\n");
+  const char* path = std::getenv("PATH");
+  auto p = launch({file}, {{"PATH", d.dir + "/fakebin:" + (path ? path : "/usr/bin:/bin")}});
+  const auto rc = p->wait_for_exit(20s);
+  ASSERT_TRUE(rc.has_value()) << p->describe();
+  EXPECT_EQ(*rc, 2) << p->describe();
+  EXPECT_NE(p->errors().find("service learner: executable 'curvetrack-no-such-tool' not found on host ground "
+                             "(pilot@ground): not in the remote PATH"),
+            std::string::npos)
+      << p->errors();
+  EXPECT_NE(p->errors().find("service absent: executable '" + d.dir + "/remote/no-such-file' not found on host ground"),
+            std::string::npos)
+      << p->errors();
+  EXPECT_EQ(p->errors().find("service present:"), std::string::npos) << p->errors();
+  EXPECT_FALSE(std::filesystem::exists(marker)) << "a service was started";
+}
+
 TEST(LaunchHosts, ARequiredServiceFailingInOneNamespaceStopsTheOtherAndEverythingIsRemoved)
 {
   if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
