@@ -63,8 +63,7 @@ int forward(const Options& o)
   auto sub = node.create_subscription<msg::VehicleState>(
       hop(o.role - 1), preset(o.qos), [out](const msg::VehicleState& m, const dds::MessageInfo&) { out->publish(m); });
   char c;
-  while (::read(STDIN_FILENO, &c, 1) > 0) {
-  }
+  while (::read(STDIN_FILENO, &c, 1) > 0) {}
   return 0;
 }
 
@@ -101,12 +100,14 @@ int lead(const Options& o, const char* self)
     std::mutex mutex;
     std::condition_variable cv;
     long returned = -1;
-    auto sub = node.create_subscription<msg::VehicleState>(hop(2), preset(o.qos), [&](const msg::VehicleState& m, const dds::MessageInfo&) {
-      std::lock_guard<std::mutex> lock(mutex);
-      returned = std::max<long>(returned, static_cast<long>(m.header().stamp().sec()));
-      cv.notify_all();
-    });
-    if (!pub->wait_for_subscribers(1, std::chrono::seconds(20)) || !sub->wait_for_publishers(1, std::chrono::seconds(20))) {
+    auto sub = node.create_subscription<msg::VehicleState>(
+        hop(2), preset(o.qos), [&](const msg::VehicleState& m, const dds::MessageInfo&) {
+          std::lock_guard<std::mutex> lock(mutex);
+          returned = std::max<long>(returned, static_cast<long>(m.header().stamp().sec()));
+          cv.notify_all();
+        });
+    if (!pub->wait_for_subscribers(1, std::chrono::seconds(20)) ||
+        !sub->wait_for_publishers(1, std::chrono::seconds(20))) {
       std::fprintf(stderr, "bench_dds_ring: the ring did not match within 20 s\n");
       rc = 1;
     } else {
@@ -141,8 +142,8 @@ int lead(const Options& o, const char* self)
       }
       const double wall = std::chrono::duration<double>(Clock::now() - start).count();
       if (rc == 0)
-        std::printf("qos: %s, rounds: %ld, wall: %.3f, rounds_per_second: %.0f, resent: %ld\n", o.qos.c_str(), o.rounds, wall,
-                    static_cast<double>(o.rounds) / wall, resent);
+        std::printf("qos: %s, rounds: %ld, wall: %.3f, rounds_per_second: %.0f, resent: %ld\n", o.qos.c_str(), o.rounds,
+                    wall, static_cast<double>(o.rounds) / wall, resent);
     }
   }
   for (int fd : pipes) ::close(fd);
