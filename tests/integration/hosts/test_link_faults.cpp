@@ -252,6 +252,11 @@ TEST(LinkFaults, A64KbitLinkCostsTheOnboardLoopNoControlStep)
   const std::string ground = "ctbg" + id, vehicle = "ctbv" + id;
   auto flight = realtime_split_flight(dir, "20", ground, vehicle);
   ASSERT_TRUE(flight->wait_for_output("[sim@vehicle] curvetrack-sim: running", 60s)) << flight->describe();
+  // Throttled once the controller flies the mission: the mission comes from the ground, and a
+  // bucket this small, already full of the vehicle's 50 Hz traffic, can hold back the discovery
+  // and acknowledgements that deliver it past the end of the flight (it did once on a loaded
+  // machine). What the test measures is the onboard loop under a throttled link, not discovery.
+  ASSERT_TRUE(flight->wait_for_output("path 1 (", 30s)) << flight->describe();
   ASSERT_EQ(std::system(
                 ("ip netns exec " + vehicle + " tc qdisc add dev ct-link root tbf rate 64kbit burst 4kb latency 100ms")
                     .c_str()),
