@@ -7,6 +7,7 @@
 #include "control/controller_factory.hpp"
 #include "control/feedforward.hpp"
 #include "control/irl_controller.hpp"
+#include "control/lag_lead.hpp"
 #include "learning/policy_iteration.hpp"
 #include "time/time_point.hpp"
 
@@ -328,8 +329,9 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   } else {
     ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
   }
+  const control::VehiclePose pose{m.x(), m.y(), heading};
   control::ControlContext ctx;
-  ctx.vehicle = {m.x(), m.y(), heading};
+  ctx.vehicle = pose;
   ctx.vtp = ref.point;
   ctx.v_d = v_d_;
   ctx.path = &*path_;
@@ -337,7 +339,17 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   ctx.ground_velocity = ground_velocity;
   ctx.airspeed = known(m.v());
   ctx.u_bar = control::feedforward(params_.feedforward, *path_, ref.point, v_d_, ctx.wind, box_);
+  if (params_.lag_lead > 0.0) {  // the law flies the led error; tracking reports the error as it is
+    const control::LedMotion led = control::lead_motion(pose, ground_velocity, m.psi_rate(), params_.lag_lead);
+    ctx.vehicle = led.pose;
+    ctx.ground_velocity = led.ground_velocity;
+    ctx.vtp = progress_ ? path_->at(ref.point.s + progress_->rate({m.x(), m.y()}, ground_velocity) * params_.lag_lead)
+                        : vtp_->at(seconds(t_ns - vtp_t0_ns_) + params_.lag_lead).point;
+  }
   control::ControlCommand cmd = law_->compute(ctx);
+  // What the law saw (the led error, with lag_lead) is what its IRL samples describe.
+  const Eigen::Vector3d law_error = cmd.error;
+  if (params_.lag_lead > 0.0) cmd.error = control::frenet_error(pose, ref.point);
 
   StepOutput out;
   if (!finite(cmd.u_v) || !finite(cmd.u_w)) {
@@ -358,7 +370,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   const double E_report = control::state_cost(cmd.error, tracking_cost_.Q);
   const double U_report = control::input_cost(cmd.u_tilde, bounds, tracking_cost_.r);
   const bool learning = params_.kind == control::ControllerKind::kIrl && policy_;
-  const double E = learning ? control::state_cost(cmd.error, policy_->cost.Q) : E_report;
+  const double E = learning ? control::state_cost(law_error, policy_->cost.Q) : E_report;
   const double U = learning ? control::input_cost(cmd.u_tilde, bounds, policy_->cost.r) : U_report;
 
   msg::ControlCommand& c = out.command;
@@ -396,7 +408,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
       sampler_.abandon(true);
       ++counters_.dropped_intervals;
     }
-    const learning::SamplerStep st = sampler_.step(t_ns, cmd.error, E, U, policy_version(), episode_);
+    const learning::SamplerStep st = sampler_.step(t_ns, law_error, E, U, policy_version(), episode_);
     if (st.dropped) ++counters_.dropped_intervals;
     if (st.closed) {
       msg::IrlSample s;

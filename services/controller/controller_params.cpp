@@ -56,6 +56,11 @@ config::Schema ControllerParams::schema()
       .one_of({"time", "progress"});
   s.add_double("vtp_progress_gain", 0.5, "1/s", "vtp progress: decay rate k of the along-track error")
       .range(0.01, 10.0);
+  s.add_double("lag_lead", 0.0, "s",
+               "every kind: the law sees the error led this far ahead over the autopilot's heading-rate lag, from "
+               "the estimated heading rate and ground velocity (beyond the paper, control/lag_lead.hpp); 0 = the "
+               "paper's error")
+      .range(0.0, 2.0);
   s.add_double("max_step_gap", 0.2, "s", "a gap between states longer than this drops the open IRL interval").range(0.001, 60.0);
   return s;
 }
@@ -98,6 +103,7 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
   if (c.state_timeout <= c.control_period) throw p.error("state_timeout", "must be longer than control_period");
   c.heading_source = p.get_string("heading_source");
   c.max_step_gap = p.get_double("max_step_gap");
+  c.lag_lead = p.get_double("lag_lead");
   c.vtp = p.get_string("vtp") == "progress" ? TargetMode::kProgress : TargetMode::kTime;
   c.progress_target.gain = p.get_double("vtp_progress_gain");
   if (!c.policy_file.empty() && c.kind != control::ControllerKind::kIrl)

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "control/frenet.hpp"
 #include "control/irl_controller.hpp"
+#include "control/lag_lead.hpp"
 #include "controller/controller.hpp"
 #include "learning/closed_loop.hpp"
 #include "model/kinematic_model.hpp"
@@ -589,4 +593,107 @@ TEST(OnboardController, ProgressTargetKeepsToTheVehicleWhereThePapersVtpRunsAway
   const auto [time_x_e, time_s] = run(controller::TargetMode::kTime, 12.0);
   EXPECT_NEAR(time_s, 100.0 + 19.0 * 2.0, 1e-6);  // v_d 19 m/s, whatever the vehicle does
   EXPECT_LT(time_x_e, -13.0);                     // 14 m behind it
+}
+
+TEST(OnboardController, WithALagLeadTheLawFliesTheLedErrorAndTrackingReportsTheErrorAsItIs)
+{
+  const path::Path p = training_path();
+  const double v_d = path::load_path_file(kTrainingPath).v_d, lead = 0.4, rate = 0.05;
+  controller::ControllerParams cp = params();
+  cp.sample_interval = 0.1;
+  cp.lag_lead = lead;
+  controller::OnboardController c(cp);
+  controller::OnboardController plain(params());
+  for (auto* each : {&c, &plain}) {
+    ASSERT_EQ(each->set_path(path_message()), "");
+    each->on_episode(episode(1, 0.0, 300.0));
+  }
+  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(0.2, 0.5, 0.02), p.at(300.0));
+  msg::VehicleState m = state(0.0, start.x, start.y, start.psi);
+  m.psi_rate(rate);
+  m.ground_speed(19.0);
+  const auto out = c.on_state(m);
+  const auto out_plain = plain.on_state(m);
+  ASSERT_TRUE(out && out_plain);
+  // Tracking: the error as it is, the same with or without the lead.
+  EXPECT_NEAR(out->tracking.x_e(), 0.2, 1e-9);
+  EXPECT_NEAR(out->tracking.y_e(), 0.5, 1e-9);
+  EXPECT_NEAR(out->tracking.psi_e(), 0.02, 1e-9);
+  EXPECT_DOUBLE_EQ(out->tracking.y_e(), out_plain->tracking.y_e());
+  // The law: a different command, for the error led by 0.4 s (both inside the box's rate limit).
+  EXPECT_LT(std::abs(out->command.u_w()), InputBox{}.w_max);
+  EXPECT_GT(std::abs(out->command.u_w() - out_plain->command.u_w()), 1e-3)
+      << out->command.u_w() << " " << out_plain->command.u_w();
+  // The IRL sample starts at the led error: the led pose against the VTP 0.4 s on.
+  std::optional<msg::IrlSample> sample;
+  for (int k = 1; k <= 5 && !sample; ++k) {
+    msg::VehicleState next = m;
+    time::to_idl(ns(0.02 * k), next.header().stamp());
+    if (auto o = c.on_state(next); o && o->sample) sample = o->sample;
+  }
+  ASSERT_TRUE(sample.has_value());
+  const control::LedMotion led =
+      control::lead_motion(start, 19.0 * Eigen::Vector2d(std::cos(start.psi), std::sin(start.psi)), rate, lead);
+  const Eigen::Vector3d led_error = control::frenet_error(led.pose, p.at(300.0 + v_d * lead));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(sample->e_start()[i], led_error[i], 1e-9) << i;
+  EXPECT_GT(std::abs(sample->e_start()[1] - 0.5), 0.1);  // not the error as it is
+}
+
+namespace {
+
+// The kinematic model with the heading rate lagging the command, r' = (u_w - r) / tau (an autopilot's
+// roll loop, closed): RMS cross-track error over the last half of the flight, and how often u_w sat
+// on its limit there.
+std::pair<double, double> fly_lagged(controller::OnboardController& c, double tau, double duration)
+{
+  const path::Path p = training_path();
+  c.on_episode(episode(1, 0.0, 200.0));
+  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(0.0, 20.0, 0.3), p.at(200.0));
+  double x = start.x, y = start.y, psi = start.psi, r = 0.0, v = 19.0;
+  const double dt = 0.02;
+  double sum = 0.0;
+  int n = 0, saturated = 0;
+  const InputBox box;
+  for (int k = 0; k * dt < duration; ++k) {
+    msg::VehicleState m = state(k * dt, x, y, psi);
+    m.psi_rate(r);
+    m.ground_speed(v);
+    m.v(v);
+    const auto out = c.on_state(m);
+    if (!out) return {std::numeric_limits<double>::infinity(), 1.0};
+    const double u_w = out->command.u_w();
+    if (k * dt >= duration / 2) {
+      sum += out->tracking.y_e() * out->tracking.y_e();
+      ++n;
+      if (std::abs(u_w) >= 0.98 * box.w_max) ++saturated;
+    }
+    v = out->command.u_v();
+    x += dt * v * std::cos(psi);
+    y += dt * v * std::sin(psi);
+    psi += dt * r;
+    r += dt * (u_w - r) / tau;
+  }
+  return {std::sqrt(sum / n), static_cast<double>(saturated) / n};
+}
+
+}  // namespace
+
+TEST(OnboardController, ALagLeadLetsTheLqrPolicyFlyALaggedHeadingRate)
+{
+  for (const double tau : {0.3, 0.5}) {
+    controller::OnboardController plain(params());
+    controller::ControllerParams cp = params();
+    cp.lag_lead = tau;
+    controller::OnboardController led(cp);
+    for (auto* each : {&plain, &led}) ASSERT_EQ(each->set_path(path_message()), "");
+    const auto [plain_rms, plain_sat] = fly_lagged(plain, tau, 60.0);
+    const auto [led_rms, led_sat] = fly_lagged(led, tau, 60.0);
+    std::cout << "[ figures ] tau " << tau << " s: y_e RMS over 30-60 s " << plain_rms << " m (saturated " << plain_sat
+              << ") without the lead, " << led_rms << " m (" << led_sat << ") with it\n";
+    // Without it the policy (designed for r = u_w) limit-cycles on its rate limit; with it, it tracks.
+    EXPECT_GT(plain_rms, 1.0) << tau;
+    EXPECT_GT(plain_sat, 0.5) << tau;
+    EXPECT_LT(led_rms, 0.1) << tau;
+    EXPECT_EQ(led_sat, 0.0) << tau;
+  }
 }
