@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -42,12 +43,16 @@ std::unique_ptr<ChildProcess> launch(std::vector<std::string> args, std::map<std
   return std::make_unique<ChildProcess>(std::move(args), std::move(env));
 }
 
+// Running: a zombie (killed, its parent gone and not yet reaped by init) is not.
 bool pid_alive(const std::string& pid_file)
 {
   std::ifstream in(pid_file);
   pid_t pid = 0;
-  if (!(in >> pid) || pid <= 0) return false;
-  return ::kill(pid, 0) == 0;
+  if (!(in >> pid) || pid <= 0 || ::kill(pid, 0) != 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto paren = text.rfind(')');
+  return paren == std::string::npos || text.compare(paren + 1, 3, " Z ") != 0;
 }
 
 bool netns_exists(const std::string& name) { return std::filesystem::exists("/run/netns/" + name); }
@@ -369,6 +374,59 @@ TEST(LaunchHosts, SigintStopsEveryHostAndRemovesTheNamespaces)
   EXPECT_EQ(*rc, 128 + SIGINT) << p->describe();
   for (const char* s : {"one", "two", "three"}) EXPECT_FALSE(pid_alive(d.dir + "/" + s + ".pid")) << s;
   EXPECT_FALSE(netns_exists(ns_a) || netns_exists(ns_b));
+}
+
+TEST(LaunchHosts, AfterALauncherIsKilledTheNextLaunchDeletesWhatItLeftAndOnlyThat)
+{
+  if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
+  LaunchDir d;
+  const std::string ns_a = ns_name("ka"), ns_b = ns_name("kb");
+  const std::string hosts = "hosts:\n  ground: {netns: " + ns_a + "}\n  vehicle: {netns: " + ns_b +
+                            "}\n"
+                            "netns_setup:\n  links:\n    - {hosts: [ground, vehicle], interfaces: [ct0, ct0], "
+                            "addresses: [10.231.0.1/24, 10.231.0.2/24]}\n";
+  const std::string first =
+      d.write("first.yaml",
+              hosts + "services:\n  - {name: sleeper, host: vehicle, executable: /bin/sh, args: [-c, 'echo $$ > " +
+                  d.dir + "/sleeper.pid; echo up; exec sleep 60']}\n");
+  auto killed = launch({first});
+  ASSERT_TRUE(killed->wait_for_output("[sleeper@vehicle] up", 20s)) << killed->describe();
+  const std::string launcher_pid = std::to_string(killed->pid());
+  ::kill(killed->pid(), SIGKILL);  // no chance to clean up
+  ASSERT_TRUE(killed->wait_for_exit(10s).has_value());
+  ASSERT_TRUE(netns_exists(ns_a) && netns_exists(ns_b));
+  ASSERT_TRUE(pid_alive(d.dir + "/sleeper.pid"));  // an orphan in the vehicle's namespace
+
+  const std::string second =
+      d.write("second.yaml",
+              hosts + "services:\n  - {name: quick, host: ground, executable: /bin/sh, args: [-c, 'echo ran']}\n");
+  auto dry = launch({"--dry-run", second});
+  ASSERT_EQ(dry->wait_for_exit(20s), std::optional<int>(0)) << dry->describe();
+  EXPECT_NE(dry->output().find("netns_setup (left by launcher pid " + launcher_pid), std::string::npos)
+      << dry->output();
+  EXPECT_TRUE(netns_exists(ns_a) && pid_alive(d.dir + "/sleeper.pid"));  // a dry run deletes nothing
+
+  auto p = launch({second});
+  ASSERT_EQ(p->wait_for_exit(30s), std::optional<int>(0)) << p->describe();
+  for (const std::string& ns : {ns_a, ns_b})
+    EXPECT_NE(p->errors().find("netns_setup: deleted " + ns + ", left by launcher pid " + launcher_pid +
+                               " that is no longer running"),
+              std::string::npos)
+        << p->errors();
+  EXPECT_NE(p->output().find("[quick@ground] ran"), std::string::npos) << p->output();
+  EXPECT_NE(p->errors().find("(stopped 1 process(es) still in it)"), std::string::npos) << p->errors();
+  EXPECT_FALSE(pid_alive(d.dir + "/sleeper.pid")) << p->errors();
+  EXPECT_FALSE(netns_exists(ns_a) || netns_exists(ns_b));
+  EXPECT_FALSE(std::filesystem::exists("/run/curvetrack-launch/netns/" + ns_a));
+
+  // A namespace of that name that no launcher made (no marker) is still not taken over.
+  ASSERT_EQ(std::system(("ip netns add " + ns_a).c_str()), 0);
+  auto refused = launch({second});
+  const auto rc = refused->wait_for_exit(20s);
+  std::system(("ip netns del " + ns_a).c_str());
+  EXPECT_EQ(rc, std::optional<int>(2)) << refused->describe();
+  EXPECT_NE(refused->errors().find("network namespace " + ns_a + " exists already"), std::string::npos)
+      << refused->errors();
 }
 
 // A real flight across two simulated hosts: the mission planner on the ground, estimator,
