@@ -409,8 +409,11 @@ TEST(LaunchHosts, AfterALauncherIsKilledTheNextLaunchDeletesWhatItLeftAndOnlyTha
   auto p = launch({second});
   ASSERT_EQ(p->wait_for_exit(30s), std::optional<int>(0)) << p->describe();
   const std::string left_by = ", left by launcher pid " + launcher_pid + " that is no longer running";
-  for (const std::string& ns : {ns_a, ns_b})
-    EXPECT_NE(p->errors().find("netns_setup: deleted " + ns + left_by), std::string::npos) << p->errors();
+  for (const std::string& ns : {ns_a, ns_b}) {
+    std::string deleted = "netns_setup: deleted ";
+    deleted.append(ns).append(left_by);
+    EXPECT_NE(p->errors().find(deleted), std::string::npos) << p->errors();
+  }
   EXPECT_NE(p->output().find("[quick@ground] ran"), std::string::npos) << p->output();
   EXPECT_NE(p->errors().find("(stopped 1 process(es) still in it)"), std::string::npos) << p->errors();
   EXPECT_FALSE(pid_alive(d.dir + "/sleeper.pid")) << p->errors();
