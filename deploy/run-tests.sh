@@ -46,8 +46,9 @@ case "$sanitize" in
       "$root/deploy/bootstrap.sh" --build-dir "$build_dir" --sanitize thread --target tests-tsan ;;
 esac
 
-# @mcap/core, pinned in tests/tools/package.json: the recorder's files must open in it.
-if [ -f "$root/tests/tools/package.json" ] && [ ! -d "$root/tests/tools/node_modules/@mcap/core" ]; then
+# @mcap/core and Foxglove's message libraries, pinned in tests/tools/package.json: the recorder's
+# files must open and decode in them. Installed again when one is missing (npm ls fails then).
+if [ -f "$root/tests/tools/package.json" ] && ! (cd "$root/tests/tools" && npm ls --depth=0 >/dev/null 2>&1); then
   echo "[run-tests] npm install (tests/tools)"
   (cd "$root/tests/tools" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi

@@ -35,9 +35,22 @@ add_custom_command(
   DEPENDS ${CURVETRACK_IDL_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedIdl.cmake
   COMMENT "Embedding IDL text for MCAP schemas")
 
-add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp} type_names.cpp)
-# Generated code is not ours to fix: no warnings from it (type_names.cpp is ours).
-set_source_files_properties(${gen_sources} ${idl_text_cpp} PROPERTIES COMPILE_OPTIONS -w)
+# The .msg text of the ROS 2 interface package and of the ROS 2 types it uses, for the recorder's
+# ros2msg schemas (curvetrack_msgs/msg_text.hpp): generated from the files, never a second copy.
+set(msg_dirs ${CMAKE_CURRENT_SOURCE_DIR}/ros2 ${CMAKE_CURRENT_SOURCE_DIR}/ros2/dependencies)
+file(GLOB CURVETRACK_MSG_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros2/curvetrack_msgs/msg/*.msg
+     ${CMAKE_CURRENT_SOURCE_DIR}/ros2/dependencies/*/msg/*.msg)
+set(msg_text_cpp ${CMAKE_BINARY_DIR}/generated/msg_text.cpp)
+add_custom_command(
+  OUTPUT ${msg_text_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${msg_text_cpp} "-DMSG_DIRS=${msg_dirs}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedMsg.cmake
+  DEPENDS ${CURVETRACK_MSG_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedMsg.cmake
+  COMMENT "Embedding .msg text for ros2msg MCAP schemas"
+  VERBATIM)
+
+add_library(curvetrack_msgs STATIC ${gen_sources} ${idl_text_cpp} ${msg_text_cpp} type_names.cpp msg_text.cpp)
+# Generated code is not ours to fix: no warnings from it (type_names.cpp and msg_text.cpp are ours).
+set_source_files_properties(${gen_sources} ${idl_text_cpp} ${msg_text_cpp} PROPERTIES COMPILE_OPTIONS -w)
 # SYSTEM: warnings in the generated headers do not fail -Werror in the code that includes them.
 target_include_directories(curvetrack_msgs SYSTEM PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(curvetrack_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -10,5 +10,8 @@ constexpr const char* kReliability = "reliability";   // "reliable" | "best_effo
 constexpr const char* kDurability = "durability";     // "volatile" | "transient_local" | "transient" | "persistent"
 constexpr const char* kHistory = "history";           // "keep_last" | "keep_all"
 constexpr const char* kDepth = "depth";               // decimal history depth, e.g. "1"
+// rosbag2's key (MCAP registry, ros2 profile): a YAML list of the QoS each writer offered, in rmw's
+// terms. Written by the recorder with --schema-encoding ros2msg (docs/formats.md).
+constexpr const char* kOfferedQosProfiles = "offered_qos_profiles";
 
 }  // namespace curvetrack::mcap::channel_metadata

@@ -30,7 +30,7 @@
 namespace curvetrack::mcap {
 
 struct WriterOptions {
-  std::string profile;                 // "" (plain OMG IDL + CDR; not "ros2")
+  std::string profile;                 // "" (plain OMG IDL + CDR), or "ros2" (ros2msg schemas, rosbag2's QoS)
   std::string library = "curvetrack";  // written in the Header, for debugging
   // A chunk is closed (and written out) once its records reach this many bytes.
   std::uint64_t chunk_size = 1u << 20;

@@ -4,6 +4,7 @@
 // A complete file is summarised from its summary section (fast); --verify, or a file without a
 // usable summary, reads it front to back instead, checking every CRC. A truncated or corrupt file
 // prints what could be read, then the error with its byte offset, and exits with code 2.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -71,15 +72,24 @@ void print(const std::string& file, std::uint64_t size, const Contents& c, const
     const auto count = c.counts.find(id);
     std::cout << "  [" << id << "] " << ch.topic << "  " << (schema == c.schemas.end() ? "(no schema)" : schema->second.name)
               << "  " << ch.message_encoding << "  " << (count == c.counts.end() ? 0 : count->second) << " messages\n";
-    if (!ch.metadata.empty()) {
-      std::cout << "      ";
-      bool first = true;
-      for (const auto& [k, v] : ch.metadata) {
-        std::cout << (first ? "" : ", ") << k << "=" << v;
-        first = false;
+    // One line of key=value; a value of several lines (rosbag2's offered_qos_profiles YAML) below
+    // it, indented.
+    std::string inline_values;
+    std::string block_values;
+    for (const auto& [k, v] : ch.metadata) {
+      if (v.find('\n') == std::string::npos) {
+        inline_values.append(inline_values.empty() ? "" : ", ").append(k).append("=").append(v);
+        continue;
       }
-      std::cout << "\n";
+      block_values += "      " + k + ":\n";
+      for (std::size_t start = 0; start < v.size();) {
+        const std::size_t end = std::min(v.find('\n', start), v.size());
+        block_values += "        " + v.substr(start, end - start) + "\n";
+        start = end + 1;
+      }
     }
+    if (!inline_values.empty()) std::cout << "      " << inline_values << "\n";
+    std::cout << block_values;
   }
 }
 

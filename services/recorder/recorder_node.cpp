@@ -65,7 +65,8 @@ RecorderNode::RecorderNode(dds::Node& node, const RecorderParams& params, std::o
       filter_(params.namespaces, params.allow, params.deny)
 {
   if (params_.output.empty()) params_.output = default_output_name();
-  writer_ = std::make_unique<RecordingWriter>(params_.output, writer_options(params_));
+  writer_ = std::make_unique<RecordingWriter>(params_.output, writer_options(params_),
+                                              parse_schema_encoding(params_.schema_encoding));
   own_participant_ = dds::Graph::participant_id(node_);
   graph_ = std::make_unique<dds::Graph>(node_);
   log_ << "[recorder] writing " << params_.output << std::endl;
@@ -110,9 +111,15 @@ void RecorderNode::update_subscriptions()
     const dds::QosPreset reader_qos = dds::compatible_reader_qos(list, static_cast<std::int32_t>(params_.reader_depth));
     dds::QosPreset writer_qos = reader_qos;
     writer_qos.depth = contract_depth(topic, reader_qos);
+    std::vector<dds::QosPreset> offered;  // each writer's, for rosbag2's offered_qos_profiles
+    for (const auto& w : list) {
+      dds::QosPreset q{w.reliability, w.durability, 0};
+      q.depth = contract_depth(topic, q);
+      offered.push_back(q);
+    }
     try {
       Recorded r;
-      r.channel = writer_->add_topic(topic, dds_topics[key], type, writer_qos);
+      r.channel = writer_->add_topic(topic, dds_topics[key], type, writer_qos, offered);
       RecordingWriter* file = writer_.get();
       const std::uint16_t channel = r.channel;
       r.subscription = std::make_unique<dds::RawSubscription>(

@@ -19,6 +19,7 @@ struct RecorderParams {
   std::int64_t chunk_size = 1 << 20;    // [B]
   double max_chunk_duration = 1.0;      // [s] an open chunk is written out at least this often
   std::int64_t reader_depth = 1000;     // keep_last depth of the recorder's readers
+  std::string schema_encoding = "omgidl";  // "omgidl" | "ros2msg" (recording_writer.hpp, SchemaEncoding)
 
   static config::Schema schema();
   static RecorderParams from(const config::ParameterSet& p);
@@ -31,8 +32,9 @@ struct RecorderFlags {
   std::string namespaces;
   std::string allow;
   std::string deny;
+  std::string schema_encoding;
   config::CommandLine command_line();
-  // Applies the given flags to params; throws InputError for a bad list entry.
+  // Applies the given flags to params; throws InputError for a bad list entry or encoding.
   void apply(RecorderParams& params) const;
 };
 

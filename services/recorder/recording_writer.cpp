@@ -4,13 +4,72 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
 #include "curvetrack_msgs/idl_text.hpp"
+#include "curvetrack_msgs/msg_text.hpp"
 #include "curvetrack_msgs/type_names.hpp"
 #include "mcap/channel_metadata.hpp"
 
 namespace curvetrack::recorder {
 
 namespace meta = mcap::channel_metadata;
+
+const char* schema_encoding_name(SchemaEncoding encoding)
+{
+  return encoding == SchemaEncoding::kRos2Msg ? "ros2msg" : "omgidl";
+}
+
+SchemaEncoding parse_schema_encoding(const std::string& name)
+{
+  if (name == "omgidl") return SchemaEncoding::kOmgIdl;
+  if (name == "ros2msg") return SchemaEncoding::kRos2Msg;
+  throw std::invalid_argument("'" + name + "' is neither omgidl nor ros2msg");
+}
+
+namespace {
+
+// rmw's enum values (rmw/types.h): what rosbag2 before Jazzy writes and every rosbag2 reads.
+constexpr int kRmwHistoryKeepLast = 1;
+constexpr int kRmwHistoryKeepAll = 2;
+constexpr int kRmwReliabilityReliable = 1;
+constexpr int kRmwReliabilityBestEffort = 2;
+constexpr int kRmwDurabilityTransientLocal = 1;
+constexpr int kRmwDurabilityVolatile = 2;
+constexpr int kRmwLivelinessAutomatic = 1;
+
+// RMW_DURATION_INFINITE: INT64_MAX ns as {sec, nsec}. Our writers keep Fast DDS' defaults (no
+// deadline, no lifespan, automatic liveliness with an infinite lease).
+YAML::Node infinite_duration()
+{
+  YAML::Node d;
+  d["sec"] = 9223372036LL;
+  d["nsec"] = 854775807LL;
+  return d;
+}
+
+}  // namespace
+
+std::string offered_qos_profiles(const std::vector<dds::QosPreset>& offered)
+{
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const dds::QosPreset& q : offered) {
+    YAML::Node p;
+    p["history"] = q.keep_all ? kRmwHistoryKeepAll : kRmwHistoryKeepLast;
+    p["depth"] = q.depth;
+    p["reliability"] =
+        q.reliability == dds::QosPreset::Reliability::kReliable ? kRmwReliabilityReliable : kRmwReliabilityBestEffort;
+    p["durability"] = q.durability == dds::QosPreset::Durability::kTransientLocal ? kRmwDurabilityTransientLocal
+                                                                                  : kRmwDurabilityVolatile;
+    p["deadline"] = infinite_duration();
+    p["lifespan"] = infinite_duration();
+    p["liveliness"] = kRmwLivelinessAutomatic;
+    p["liveliness_lease_duration"] = infinite_duration();
+    p["avoid_ros_namespace_conventions"] = false;
+    list.push_back(p);
+  }
+  return YAML::Dump(list);
+}
 
 std::map<std::string, std::string> channel_metadata(const std::string& dds_topic, const std::string& type_name,
                                                     const dds::QosPreset& qos)
@@ -65,28 +124,40 @@ std::uint64_t wall_ns()
 }  // namespace
 
 namespace {
-mcap::WriterOptions size_chunks_only(mcap::WriterOptions options)
+mcap::WriterOptions writer_options(mcap::WriterOptions options, SchemaEncoding encoding)
 {
   options.max_chunk_duration_ns = 0;  // time-based chunk ends: flush_older_than()
+  if (encoding == SchemaEncoding::kRos2Msg) options.profile = "ros2";  // the registry's ros2 profile, whole
   return options;
 }
 }  // namespace
 
-RecordingWriter::RecordingWriter(const std::string& path, const mcap::WriterOptions& options)
-    : writer_(path, size_chunks_only(options))
+RecordingWriter::RecordingWriter(const std::string& path, const mcap::WriterOptions& options, SchemaEncoding encoding)
+    : writer_(path, writer_options(options, encoding)), encoding_(encoding)
 {
 }
 
 std::uint16_t RecordingWriter::add_topic(const std::string& topic, const std::string& dds_topic,
-                                         const std::string& type_name, const dds::QosPreset& qos)
+                                         const std::string& type_name, const dds::QosPreset& qos,
+                                         const std::vector<dds::QosPreset>& offered)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto key = std::make_pair(topic, type_name);
   if (const auto it = channels_.find(key); it != channels_.end()) return it->second;
-  const std::string idl = curvetrack_msgs::self_contained_idl(type_name);
-  if (idl.empty()) throw std::invalid_argument("no IDL is known for type '" + type_name + "'");
-  const std::uint16_t schema = writer_.add_schema(curvetrack_msgs::idl_type_name(type_name), "omgidl", idl);
-  const std::uint16_t channel = writer_.add_channel(schema, topic, "cdr", channel_metadata(dds_topic, type_name, qos));
+  std::map<std::string, std::string> metadata = channel_metadata(dds_topic, type_name, qos);
+  std::uint16_t schema = 0;
+  if (encoding_ == SchemaEncoding::kRos2Msg) {
+    const std::string msg = curvetrack_msgs::ros2msg_schema(type_name);
+    if (msg.empty()) throw std::invalid_argument("no .msg is known for type '" + type_name + "'");
+    schema = writer_.add_schema(curvetrack_msgs::ros_type_name(type_name), "ros2msg", msg);
+    metadata[meta::kOfferedQosProfiles] =
+        offered_qos_profiles(offered.empty() ? std::vector<dds::QosPreset>{qos} : offered);
+  } else {
+    const std::string idl = curvetrack_msgs::self_contained_idl(type_name);
+    if (idl.empty()) throw std::invalid_argument("no IDL is known for type '" + type_name + "'");
+    schema = writer_.add_schema(curvetrack_msgs::idl_type_name(type_name), "omgidl", idl);
+  }
+  const std::uint16_t channel = writer_.add_channel(schema, topic, "cdr", metadata);
   channels_[key] = channel;
   counts_[channel] = TopicCounts{topic, type_name, 0, 0};
   return channel;

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that the ROS 2 interface package (idl/ros2/curvetrack_msgs) says what idl/ says.
 
-    ros2_interfaces.py IDL_DIR PACKAGE_DIR      exit 0 if they agree, else 1 and one line per difference
+    ros2_interfaces.py IDL_DIR PACKAGE_DIR [DEPENDENCIES_DIR]
+        exit 0 if they agree, else 1 and one line per difference
 
 For every struct of module curvetrack_msgs::msg in IDL_DIR/*.idl except Header (ROS 2's
 std_msgs/Header stands for it) there must be PACKAGE_DIR/msg/<Struct>.msg with the same fields
@@ -10,7 +11,9 @@ Header = std_msgs/Header, builtin_interfaces::msg::Time = builtin_interfaces/Tim
 constants of the IDL module <Struct>_Constants (rosidl's convention) as .msg constants of the same
 type and value. No other .msg may exist; CMakeLists.txt's rosidl_generate_interfaces and
 package.xml must name them and the packages they use. Names must follow rosidl's rules, which
-this machine cannot run. Written against the IDL subset of idl/ (modules, @final structs,
+this machine cannot run. DEPENDENCIES_DIR/<package>/msg/<Type>.msg (idl/ros2/dependencies: the
+text of the ROS 2 types that the recorder's ros2msg schemas carry) must be the EXTERNAL types below,
+field for field, and nothing else. Written against the IDL subset of idl/ (modules, @final structs,
 consts, sequences, arrays): anything else is reported, not skipped.
 """
 import os
@@ -313,11 +316,38 @@ def check(idl_dir, package_dir):
     return errors
 
 
+def check_dependencies(dependencies_dir):
+    """-> list of differences between DEPENDENCIES_DIR/<package>/msg/<Type>.msg (the text of the ROS 2
+    types that curvetrack's ros2msg MCAP schemas carry) and the ROS 2 definitions in EXTERNAL."""
+    errors = []
+    wanted = {ros: fields for ros, fields in EXTERNAL.values()}
+    present = set()
+    for package in sorted(os.listdir(dependencies_dir)) if os.path.isdir(dependencies_dir) else []:
+        msg_dir = os.path.join(dependencies_dir, package, "msg")
+        for name in sorted(os.listdir(msg_dir)) if os.path.isdir(msg_dir) else []:
+            if name.endswith(".msg"):
+                present.add(f"{package}/{name[:-4]}")
+    for ros in sorted(present - set(wanted)):
+        errors.append(f"{dependencies_dir}/{ros.replace('/', '/msg/')}.msg: no IDL struct stands for {ros}")
+    for ros in sorted(set(wanted) - present):
+        errors.append(f"{dependencies_dir}: no {ros.replace('/', '/msg/')}.msg")
+    for ros in sorted(set(wanted) & present):
+        source = os.path.join(dependencies_dir, ros.replace("/", "/msg/") + ".msg")
+        fields, msg_constants, msg_errors = parse_msg(read(source), source)
+        errors += msg_errors
+        if msg_constants:
+            errors.append(f"{source}: constants {[c[0] for c in msg_constants]} are not in ROS 2's {ros}")
+        got = [(f, t) for f, t, _ in fields]
+        if got != wanted[ros]:
+            errors.append(f"{source}: fields {got} are not ROS 2's {ros} {wanted[ros]}")
+    return errors
+
+
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) not in (3, 4):
         print(__doc__.strip().split("\n")[2].strip(), file=sys.stderr)
         return 2
-    errors = check(argv[1], argv[2])
+    errors = check(argv[1], argv[2]) + (check_dependencies(argv[3]) if len(argv) == 4 else [])
     for e in errors:
         print(e)
     if not errors:

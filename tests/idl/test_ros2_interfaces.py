@@ -44,6 +44,21 @@ class Ros2Interfaces(unittest.TestCase):
         self.assertEqual(ros2_interfaces.check(os.path.join(SOURCE_DIR, "idl"),
                                                os.path.join(SOURCE_DIR, "idl", "ros2", "curvetrack_msgs")), [])
 
+    def test_the_dependency_msgs_are_ros2s_types(self):
+        source = os.path.join(SOURCE_DIR, "idl", "ros2", "dependencies")
+        self.assertEqual(ros2_interfaces.check_dependencies(source), [])
+        deps = os.path.join(self.tmp, "dependencies")
+        shutil.copytree(source, deps)
+        header = os.path.join(deps, "std_msgs", "msg", "Header.msg")
+        self.edit(header, "string frame_id", "string frame")
+        errors = ros2_interfaces.check_dependencies(deps)
+        self.assertTrue(any("Header.msg" in e and "('frame', 'string')" in e for e in errors), errors)
+        os.remove(os.path.join(deps, "builtin_interfaces", "msg", "Time.msg"))
+        self.assertIn(f"{deps}: no builtin_interfaces/msg/Time.msg", ros2_interfaces.check_dependencies(deps))
+        shutil.copy(header, os.path.join(deps, "std_msgs", "msg", "String.msg"))
+        self.assertTrue(any("String.msg: no IDL struct stands for std_msgs/String" in e
+                            for e in ros2_interfaces.check_dependencies(deps)))
+
     def test_every_topic_type_has_a_msg(self):
         topic_types = sorted(f[:-4] for f in os.listdir(self.idl) if f.endswith(".idl") and f not in ("Header.idl", "Time.idl"))
         self.assertEqual(len(topic_types), 16)

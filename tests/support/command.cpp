@@ -30,4 +30,15 @@ std::string missing_independent_mcap_reader()
   return "";
 }
 
+std::string missing_independent_message_decoders()
+{
+  if (std::string why = missing_independent_mcap_reader(); !why.empty()) return why;
+  for (const char* package : {"@foxglove/rosmsg", "@foxglove/rosmsg2-serialization", "@foxglove/omgidl-parser",
+                              "@foxglove/omgidl-serialization"}) {
+    if (!std::filesystem::exists(tools_dir() + "/node_modules/" + package + "/package.json"))
+      return std::string(package) + " is not installed: run `npm ci` in tests/tools";
+  }
+  return "";
+}
+
 }  // namespace curvetrack::test

@@ -19,4 +19,8 @@ std::string tools_dir();
 // Why the independent MCAP reader (@mcap/core under node) cannot run here, or "" if it can.
 std::string missing_independent_mcap_reader();
 
+// Why the independent message decoders (tests/tools/mcap_decode_compare.mjs: Foxglove's ROS 2 and
+// OMG IDL libraries under node) cannot run here, or "" if they can.
+std::string missing_independent_message_decoders();
+
 }  // namespace curvetrack::test

@@ -1,8 +1,10 @@
 // curvetrack-recorder, -replay and -topic over real processes and Fast DDS (localhost profile):
 // recordings of the probe's traffic hold exactly what was published (checked by our readers and
-// by the independent @mcap/core), recorder -> replay -> recorder keeps every payload and its order,
-// a SIGKILLed recording is readable and recoverable, a damaged file is refused with its offset,
-// `topic echo --once` prints a sample's fields, and bad arguments exit with code 2.
+// by the independent @mcap/core), a recording with ros2msg schemas decodes in Foxglove's ROS 2
+// library as the omgidl one does in its IDL library, recorder -> replay -> recorder keeps every
+// payload and its order, a SIGKILLed recording is readable and recoverable, a damaged file is
+// refused with its offset, `topic echo --once` prints a sample's fields, and bad arguments exit
+// with code 2.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "cdr/value_format.hpp"
+#include "curvetrack_msgs/msg_text.hpp"
 #include "dds/message_types.hpp"
 #include "mcap/crc32.hpp"
 #include "mcap/format_error.hpp"
@@ -96,10 +99,13 @@ class Tools : public ::testing::Test {
 
   // Records the probe publishing `count` samples of every type (reliable) in namespace ns;
   // returns the file, after the recorder closed it on SIGINT.
-  std::string record_probe(const std::string& name, const std::string& ns, std::uint32_t seed, int count)
+  std::string record_probe(const std::string& name, const std::string& ns, std::uint32_t seed, int count,
+                           const std::vector<std::string>& recorder_args = {})
   {
     const std::string file = dir_ + "/" + name;
-    auto recorder = start("curvetrack-recorder", {"-o", file, "--namespaces", ns});
+    std::vector<std::string> args = {"-o", file, "--namespaces", ns};
+    args.insert(args.end(), recorder_args.begin(), recorder_args.end());
+    auto recorder = start("curvetrack-recorder", args);
     EXPECT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
     // The probe publishes (volatile) only once the recorder's readers report the match: each side
     // sees matching on its own.
@@ -191,6 +197,71 @@ TEST_F(Tools, RecordingHoldsExactlyWhatWasPublishedForTwoIndependentReaders)
     EXPECT_NE(stream.find(tally), std::string::npos) << tally << "\n" << r.out;
     EXPECT_NE(indexed.find("\"" + topic + "\":" + std::to_string(count)), std::string::npos)
         << "statistics count of " << topic << "\n" << r.out;
+  }
+}
+
+TEST_F(Tools, Ros2msgRecordingDecodesFieldForFieldLikeTheOmgidlOneWithFoxglovesLibraries)
+{
+  // The same samples (the probe's, from one seed) recorded twice: with the default omgidl schemas
+  // and with --schema-encoding ros2msg.
+  const int count = 3;
+  const std::string omgidl = record_probe("omgidl.mcap", "/enc", 33, count);
+  const std::string ros2msg = record_probe("ros2msg.mcap", "/enc", 33, count, {"--schema-encoding", "ros2msg"});
+  const auto checks = sample_checks("/enc", 33);
+
+  // Our reader: the ros2 profile, ros2msg schemas built from idl/ros2, rosbag2's QoS metadata, the
+  // published payloads.
+  mcap::IndexedReader reader(ros2msg);
+  const mcap::Summary& s = reader.summary();
+  EXPECT_EQ(s.header.profile, "ros2");
+  ASSERT_EQ(s.channels.size(), 16u);
+  for (const auto& [id, channel] : s.channels) {
+    const auto& schema = s.schemas.at(channel.schema_id);
+    const std::string type = channel.topic.substr(5);
+    EXPECT_EQ(schema.name, "curvetrack_msgs/msg/" + type) << "ros2msg: the ROS 2 interface name";
+    EXPECT_EQ(schema.encoding, "ros2msg");
+    EXPECT_EQ(schema.data, curvetrack_msgs::ros2msg_schema(schema.name));
+    EXPECT_EQ(channel.message_encoding, "cdr");
+    EXPECT_EQ(channel.metadata.at("dds_type"), "curvetrack_msgs::msg::dds_::" + type + "_");
+    const std::string& offered = channel.metadata.at("offered_qos_profiles");
+    EXPECT_EQ(offered.rfind("- history: 1\n  depth: ", 0), 0u) << offered;
+    EXPECT_NE(offered.find("\n  reliability: 1\n  durability: 2\n"), std::string::npos)
+        << "the probe's reliable, volatile writer in rmw's numbers\n"
+        << offered;
+  }
+  std::map<std::string, std::uint32_t> seen;
+  reader.for_each_message([&](const mcap::Message& m, const mcap::Channel& c) {
+    const std::uint32_t k = seen[c.topic]++;
+    EXPECT_TRUE(checks.at(c.topic)(m.data, k)) << c.topic << " message " << k << " is not the published sample";
+  });
+  for (const auto& [topic, check] : checks) EXPECT_EQ(seen[topic], static_cast<std::uint32_t>(count)) << topic;
+
+  // curvetrack-mcap-info reads it.
+  const CommandResult info = run_command(bin("curvetrack-mcap-info") + " '" + ros2msg + "' --verify 2>&1");
+  EXPECT_EQ(info.status, 0) << info.out;
+  EXPECT_NE(info.out.find("profile:  \"ros2\""), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("curvetrack_msgs/msg/VehicleState (ros2msg, "), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("      offered_qos_profiles:\n        - history: 1\n"), std::string::npos) << info.out;
+
+  // Foxglove's libraries, from the files' schemas alone: rosmsg2-serialization for the ros2msg
+  // recording and omgidl-serialization for the omgidl one decode every message alike.
+  if (const std::string why = curvetrack::test::missing_independent_message_decoders(); !why.empty()) {
+    GTEST_SKIP() << "independent message decoders not available: " << why;
+  }
+  const CommandResult r =
+      run_command("node " + kToolsDir + "/mcap_decode_compare.mjs '" + omgidl + "' '" + ros2msg + "' 2>&1");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"files\":[{\"encodings\":[\"omgidl\"],\"profile\":\"\"},"
+                       "{\"encodings\":[\"ros2msg\"],\"profile\":\"ros2\"}]"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"trailingBytes\":[],\"differences\":[]}"), std::string::npos) << r.out;
+  for (const auto& type : all_type_names()) {
+    // Every topic with its messages; every message has fields (a header stamp at least).
+    const std::string tally = "\"/enc/" + type + "\":{\"count\":" + std::to_string(count) + ",\"leaves\":";
+    const std::size_t at = r.out.find(tally);
+    ASSERT_NE(at, std::string::npos) << tally << "\n" << r.out;
+    EXPECT_GE(std::stoi(r.out.substr(at + tally.size())), 2 * count) << type << "\n" << r.out;
   }
 }
 
@@ -461,6 +532,8 @@ TEST_F(Tools, BadArgumentsExitWithCode2)
       {"curvetrack-recorder", {"-p", "chunk_size:=1"}},
       {"curvetrack-recorder", {"--recover", dir_ + "/missing.mcap"}},
       {"curvetrack-recorder", {"-o", dir_ + "/no/such/dir/x.mcap"}},
+      {"curvetrack-recorder", {"--schema-encoding", "ros2idl"}},
+      {"curvetrack-recorder", {"-p", "schema_encoding:=msg"}},
       {"curvetrack-replay", {}},
       {"curvetrack-replay", {dir_ + "/missing.mcap"}},
       {"curvetrack-replay", {"x.mcap", "--rate", "-1"}},

@@ -1,11 +1,13 @@
 // The recorder's logic without DDS: topic filters, QoS metadata both ways, and the recording
-// writer's file (schemas, channels, counts, what is on disk before close).
+// writer's file (schemas in either encoding, channels, counts, what is on disk before close).
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <functional>
 
 #include "config/command_line.hpp"
+#include "curvetrack_msgs/msg_text.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
 #include "recorder/recorder_params.hpp"
@@ -131,6 +133,128 @@ TEST(RecordingWriter, WritesSchemasChannelsAndCountsAndFlushesByAge)
   });
   EXPECT_EQ(path_times, (std::vector<std::uint64_t>{2000, 2000})) << "log times follow delivery order per topic";
   std::filesystem::remove_all(dir);
+}
+
+TEST(RecordingWriter, Ros2MsgSchemasCarryTheMsgTextAndRosbag2sQos)
+{
+  const std::string dir = test::make_temp_dir("curvetrack-recorder");
+  const std::string file = dir + "/r.mcap";
+  // Two writers of the path, one of them volatile (the channel records what the reader matched).
+  dds::QosPreset volatile_path = dds::QosPreset::latched();
+  volatile_path.durability = dds::QosPreset::Durability::kVolatile;
+  {
+    RecordingWriter w(file, mcap::WriterOptions{}, SchemaEncoding::kRos2Msg);
+    EXPECT_EQ(w.schema_encoding(), SchemaEncoding::kRos2Msg);
+    w.add_topic("/uav1/mission/path", "rt/uav1/mission/path", "curvetrack_msgs::msg::dds_::Path_", volatile_path,
+                {dds::QosPreset::latched(), volatile_path});
+    w.add_topic("/uav1/sensors/imu", "rt/uav1/sensors/imu", "curvetrack_msgs::msg::dds_::Imu_",
+                dds::QosPreset::sensor());
+    EXPECT_THROW(w.add_topic("/x", "rt/x", "curvetrack_msgs::msg::dds_::NoSuchType_", dds::QosPreset::sensor()),
+                 std::invalid_argument);
+    w.close();
+  }
+  mcap::IndexedReader reader(file);
+  const auto& s = reader.summary();
+  EXPECT_EQ(s.header.profile, "ros2") << "the registry's ros2 profile: cdr, ros2msg, offered_qos_profiles";
+  ASSERT_EQ(s.channels.size(), 2u);
+  const auto& path = s.channels.at(1);
+  const auto& schema = s.schemas.at(path.schema_id);
+  EXPECT_EQ(schema.name, "curvetrack_msgs/msg/Path") << "ros2msg: the ROS 2 interface, as rosbag2 names it";
+  EXPECT_EQ(schema.encoding, "ros2msg");
+  EXPECT_EQ(schema.data, curvetrack_msgs::ros2msg_schema("curvetrack_msgs/msg/Path"));
+  EXPECT_EQ(path.message_encoding, "cdr");
+  EXPECT_EQ(path.metadata.at("dds_type"), "curvetrack_msgs::msg::dds_::Path_");
+  EXPECT_EQ(qos_from_metadata(path.metadata), volatile_path) << "curvetrack's own keys stay, for replay";
+
+  const YAML::Node offered = YAML::Load(path.metadata.at("offered_qos_profiles"));
+  ASSERT_TRUE(offered.IsSequence());
+  ASSERT_EQ(offered.size(), 2u) << "one profile per writer";
+  std::vector<std::string> keys;
+  for (const auto& kv : offered[0]) keys.push_back(kv.first.as<std::string>());
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"history", "depth", "reliability", "durability", "deadline", "lifespan",
+                                      "liveliness", "liveliness_lease_duration", "avoid_ros_namespace_conventions"}));
+  // rmw's values: keep_last 1, reliable 1, transient_local 1 / volatile 2, automatic 1.
+  EXPECT_EQ(offered[0]["history"].as<int>(), 1);
+  EXPECT_EQ(offered[0]["depth"].as<int>(), 1);
+  EXPECT_EQ(offered[0]["reliability"].as<int>(), 1);
+  EXPECT_EQ(offered[0]["durability"].as<int>(), 1);
+  EXPECT_EQ(offered[1]["durability"].as<int>(), 2);
+  EXPECT_EQ(offered[0]["liveliness"].as<int>(), 1);
+  for (const char* duration : {"deadline", "lifespan", "liveliness_lease_duration"}) {
+    EXPECT_EQ(offered[0][duration]["sec"].as<std::uint64_t>(), 9223372036u) << duration << ": rmw's infinity";
+    EXPECT_EQ(offered[0][duration]["nsec"].as<std::uint64_t>(), 854775807u) << duration;
+  }
+  EXPECT_FALSE(offered[0]["avoid_ros_namespace_conventions"].as<bool>());
+
+  const YAML::Node imu = YAML::Load(s.channels.at(2).metadata.at("offered_qos_profiles"));
+  ASSERT_EQ(imu.size(), 1u) << "no writers given: the channel's QoS";
+  EXPECT_EQ(imu[0]["reliability"].as<int>(), 2) << "best effort";
+  EXPECT_EQ(imu[0]["durability"].as<int>(), 2) << "volatile";
+  EXPECT_EQ(imu[0]["depth"].as<int>(), 5);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecordingWriter, OmgIdlIsTheDefaultWithoutRosbag2Metadata)
+{
+  const std::string dir = test::make_temp_dir("curvetrack-recorder");
+  const std::string file = dir + "/r.mcap";
+  {
+    RecordingWriter w(file, mcap::WriterOptions{});
+    EXPECT_EQ(w.schema_encoding(), SchemaEncoding::kOmgIdl);
+    w.add_topic("/uav1/state", "rt/uav1/state", "curvetrack_msgs::msg::dds_::VehicleState_",
+                dds::QosPreset::reliable());
+    w.close();
+  }
+  mcap::IndexedReader reader(file);
+  const auto& s = reader.summary();
+  EXPECT_EQ(s.header.profile, "");
+  EXPECT_EQ(s.schemas.at(s.channels.at(1).schema_id).encoding, "omgidl");
+  EXPECT_EQ(s.channels.at(1).metadata.count("offered_qos_profiles"), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecordingWriter, OfferedQosProfilesOfKeepAllAndSchemaEncodingNames)
+{
+  dds::QosPreset keep_all = dds::QosPreset::stream_writer();
+  const YAML::Node p = YAML::Load(offered_qos_profiles({keep_all}));
+  EXPECT_EQ(p[0]["history"].as<int>(), 2) << "keep_all";
+  EXPECT_EQ(p[0]["depth"].as<int>(), dds::QosPreset::kSimStreamBound);
+  EXPECT_EQ(YAML::Load(offered_qos_profiles({})).size(), 0u);
+  EXPECT_EQ(parse_schema_encoding("omgidl"), SchemaEncoding::kOmgIdl);
+  EXPECT_EQ(parse_schema_encoding("ros2msg"), SchemaEncoding::kRos2Msg);
+  EXPECT_STREQ(schema_encoding_name(SchemaEncoding::kRos2Msg), "ros2msg");
+  EXPECT_THROW(parse_schema_encoding("ros2idl"), std::invalid_argument);
+  EXPECT_THROW(parse_schema_encoding(""), std::invalid_argument);
+}
+
+TEST(RecorderParams, SchemaEncodingFromFlagOrParameterAndBadValuesNameTheOption)
+{
+  RecorderFlags flags;
+  const config::CommandLine cl = flags.command_line();
+  RecorderParams p =
+      RecorderParams::from(config::parse({"--schema-encoding", "ros2msg"}, RecorderParams::schema(), cl).values);
+  EXPECT_EQ(p.schema_encoding, "omgidl") << "the default, until the flag applies";
+  flags.apply(p);
+  EXPECT_EQ(p.schema_encoding, "ros2msg");
+  EXPECT_EQ(RecorderParams::from(config::parse({"-p", "schema_encoding:=ros2msg"}, RecorderParams::schema(), cl).values)
+                .schema_encoding,
+            "ros2msg");
+  RecorderFlags bad;
+  config::parse({"--schema-encoding", "ros2"}, RecorderParams::schema(), bad.command_line());
+  try {
+    bad.apply(p);
+    ADD_FAILURE() << "--schema-encoding ros2 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "--schema-encoding");
+    EXPECT_NE(std::string(e.what()).find("neither omgidl nor ros2msg"), std::string::npos) << e.what();
+  }
+  try {
+    config::parse({"-p", "schema_encoding:=idl"}, RecorderParams::schema(), cl);
+    ADD_FAILURE() << "schema_encoding:=idl accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "schema_encoding");
+  }
 }
 
 TEST(RecorderParams, FlagsOverrideAndBadListsAreInputErrors)

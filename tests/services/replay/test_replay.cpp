@@ -65,6 +65,22 @@ TEST(ReplayPlan, ChannelsCarryTypeAndRecordedQosAndPassTheFilter)
                std::invalid_argument);
 }
 
+TEST(ReplayPlan, Ros2msgSchemasNameTheTypeByItsRos2Name)
+{
+  // As `curvetrack-recorder --schema-encoding ros2msg` writes them: the ROS 2 name, rosbag2's QoS
+  // list next to curvetrack's own QoS keys (which replay reads).
+  mcap::Summary s;
+  s.schemas[1] = mcap::Schema{1, "curvetrack_msgs/msg/Path", "ros2msg", "..."};
+  auto metadata = recorder::channel_metadata("rt/uav1/mission/path", "curvetrack_msgs::msg::dds_::Path_",
+                                             dds::QosPreset::latched());
+  metadata["offered_qos_profiles"] = recorder::offered_qos_profiles({dds::QosPreset::latched()});
+  s.channels[1] = mcap::Channel{1, 1, "/uav1/mission/path", "cdr", metadata};
+  const auto plan = plan_channels(s, recorder::TopicFilter({}, {}, {}));
+  ASSERT_EQ(plan.size(), 1u);
+  EXPECT_EQ(plan[0].type_name, "curvetrack_msgs::msg::dds_::Path_");
+  EXPECT_EQ(plan[0].qos, dds::QosPreset::latched());
+}
+
 TEST(ReplayParams, FlagsAndTheirErrors)
 {
   const auto parsed = [](std::vector<std::string> argv) {

@@ -1,6 +1,7 @@
-// Builds MCAP recordings like curvetrack-recorder writes them (omgidl schemas with the IDL text,
-// cdr channels named by the ROS topic with dds_topic/dds_type metadata, CDR payloads from the
-// generated PubSubTypes), for tests of tools that read recordings.
+// Builds MCAP recordings like curvetrack-recorder writes them (omgidl schemas with the IDL text, or
+// as with --schema-encoding ros2msg the .msg text under the ROS 2 name; cdr channels named by the
+// ROS topic with dds_topic/dds_type metadata, CDR payloads from the generated PubSubTypes), for
+// tests of tools that read recordings.
 #pragma once
 
 #include <cmath>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include "curvetrack_msgs/idl_text.hpp"
+#include "curvetrack_msgs/msg_text.hpp"
+#include "curvetrack_msgs/type_names.hpp"
 #include "mcap/channel_metadata.hpp"
 #include "mcap/writer.hpp"
 #include "report/cdr_codec.hpp"
@@ -27,7 +30,8 @@ inline builtin_interfaces::msg::Time stamp_of(double seconds)
 
 class RecordingBuilder {
  public:
-  explicit RecordingBuilder(const std::string& path) : writer_(path, options()) {}
+  explicit RecordingBuilder(const std::string& path, bool ros2msg = false) : writer_(path, options()), ros2msg_(ros2msg)
+  {}
 
   // Writes msg on topic (channel created on first use), logged at `seconds`.
   template <class PubSubType, class Msg>
@@ -35,7 +39,7 @@ class RecordingBuilder {
   {
     auto found = channels_.find(topic);
     if (found == channels_.end()) {
-      const auto schema = writer_.add_schema(type_name, "omgidl", curvetrack_msgs::self_contained_idl(type_name));
+      const auto schema = add_schema(type_name);
       namespace k = mcap::channel_metadata;
       const auto id = writer_.add_channel(schema, topic, "cdr",
                                           {{k::kDdsTopic, "rt" + topic}, {k::kDdsType, type_name},
@@ -51,7 +55,7 @@ class RecordingBuilder {
   // Raw bytes on a channel of the given type (for undecodable payloads).
   void write_raw(const std::string& topic, const std::string& type_name, const std::vector<std::uint8_t>& bytes)
   {
-    const auto schema = writer_.add_schema(type_name, "omgidl", curvetrack_msgs::self_contained_idl(type_name));
+    const auto schema = add_schema(type_name);
     const auto id = writer_.add_channel(schema, topic, "cdr", {{mcap::channel_metadata::kDdsType, type_name}});
     writer_.write(id, sequence_++, 1, 1, bytes.data(), bytes.size());
   }
@@ -66,7 +70,16 @@ class RecordingBuilder {
     return o;
   }
 
+  std::uint16_t add_schema(const std::string& type_name)
+  {
+    if (ros2msg_)
+      return writer_.add_schema(curvetrack_msgs::ros_type_name(type_name), "ros2msg",
+                                curvetrack_msgs::ros2msg_schema(type_name));
+    return writer_.add_schema(type_name, "omgidl", curvetrack_msgs::self_contained_idl(type_name));
+  }
+
   mcap::Writer writer_;
+  bool ros2msg_ = false;
   std::map<std::string, std::uint16_t> channels_;
   std::uint32_t sequence_ = 0;
 };

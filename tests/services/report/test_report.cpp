@@ -44,11 +44,12 @@ struct FlightSpec {
   double sink_rate = 0.0;        // truth z = 100 - sink_rate t (altitude_command 100)
   int crash_at = -1;             // truth sample flagged crashed; nothing is written after it
   int gap_from = -1, gap_to = -1;  // samples [gap_from, gap_to) of tracking and truth are missing
+  bool ros2msg = false;            // schemas as `curvetrack-recorder --schema-encoding ros2msg` writes them
 };
 
 void write_flight(const std::string& file, const FlightSpec& spec)
 {
-  RecordingBuilder rec(file);
+  RecordingBuilder rec(file, spec.ros2msg);
   if (spec.path) {
     msg::Path path;
     path.header().stamp(stamp_of(0.0));
@@ -282,6 +283,25 @@ TEST_F(ReportTest, ReportsTheKnownMetricsOfAFlight)
   // u_v with v_min, v_max; u_w with +-w_max.
   EXPECT_EQ(polyline_sizes(file("out/control_inputs.svg")), (std::vector<std::size_t>{481, 2, 2, 481, 2, 2}));
   EXPECT_FALSE(std::filesystem::exists(file("out/weights_irl.svg")));  // no policy history
+}
+
+TEST_F(ReportTest, ReadsRos2msgRecordingsAsItReadsOmgidlOnes)
+{
+  write_flight(file("omgidl.mcap"), {});
+  FlightSpec spec;
+  spec.ros2msg = true;
+  write_flight(file("ros2msg.mcap"), spec);
+  const auto a = run_report({file("omgidl.mcap"), "--out", file("omgidl")});
+  ASSERT_EQ(a.code, 0) << a.out << a.err;
+  const auto b = run_report({file("ros2msg.mcap"), "--out", file("ros2msg")});
+  ASSERT_EQ(b.code, 0) << b.out << b.err;
+  auto omgidl = read_csv(file("omgidl/metrics.csv"));
+  auto ros2msg = read_csv(file("ros2msg/metrics.csv"));
+  ASSERT_EQ(ros2msg.count("irl"), 1u);
+  EXPECT_EQ(number(ros2msg["irl"], "tracking_samples"), 481) << "the channels were found by their ROS 2 type names";
+  omgidl["irl"].erase("file");
+  ros2msg["irl"].erase("file");
+  EXPECT_EQ(ros2msg, omgidl);
 }
 
 TEST_F(ReportTest, ComparesRunsAndDrawsTheWeightHistoryOfATrainingRecording)
