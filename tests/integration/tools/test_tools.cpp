@@ -243,6 +243,26 @@ TEST_F(Tools, Ros2msgRecordingDecodesFieldForFieldLikeTheOmgidlOneWithFoxglovesL
   EXPECT_NE(info.out.find("curvetrack_msgs/msg/VehicleState (ros2msg, "), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("      offered_qos_profiles:\n        - history: 1\n"), std::string::npos) << info.out;
 
+  // curvetrack-replay takes the types from the ros2msg schema names: the file replayed into an
+  // omgidl recording gives the same payloads and QoS.
+  const std::string replayed = dir_ + "/replayed.mcap";
+  auto recorder = start("curvetrack-recorder", {"-o", replayed, "--allow", "/enc/*"});
+  ASSERT_TRUE(recorder->wait_for_output("writing", 20s)) << recorder->describe();
+  auto replay = start("curvetrack-replay", {ros2msg, "--fast", "--wait-subscribers", "1"});
+  ASSERT_EQ(replay->wait_for_exit(60s), std::optional<int>(0)) << replay->describe() << recorder->describe();
+  const std::string total = std::to_string(16 * count);
+  ASSERT_TRUE(recorder->wait_for_output("received " + total + " written " + total + "\n", 20s)) << recorder->describe();
+  recorder->signal(SIGINT);
+  ASSERT_EQ(recorder->wait_for_exit(20s), std::optional<int>(0)) << recorder->describe();
+  EXPECT_EQ(payloads(replayed), payloads(ros2msg));
+  std::map<std::string, std::map<std::string, std::string>> recorded_metadata, replayed_metadata;
+  for (const auto& [id, c] : s.channels) {
+    recorded_metadata[c.topic] = c.metadata;
+    recorded_metadata[c.topic].erase("offered_qos_profiles");
+  }
+  for (const auto& [id, c] : mcap::read_summary(replayed).channels) replayed_metadata[c.topic] = c.metadata;
+  EXPECT_EQ(replayed_metadata, recorded_metadata);
+
   // Foxglove's libraries, from the files' schemas alone: rosmsg2-serialization for the ros2msg
   // recording and omgidl-serialization for the omgidl one decode every message alike.
   if (const std::string why = curvetrack::test::missing_independent_message_decoders(); !why.empty()) {
