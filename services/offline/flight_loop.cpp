@@ -4,20 +4,13 @@
 #include <stdexcept>
 
 #include "estimator/estimator_node.hpp"
-#include "sim/sim_node.hpp"
+#include "sim/sim_messages.hpp"
 
 namespace curvetrack::offline {
 
 namespace msg = curvetrack_msgs::msg;
 
 namespace {
-
-path::Path path_of(const msg::Path& m)
-{
-  std::vector<Eigen::Vector2d> points;
-  for (const auto& p : m.control_points()) points.emplace_back(p.x(), p.y());
-  return path::Path(std::move(points), m.closed());
-}
 
 sim::SimParams one_vehicle(sim::SimParams p)
 {
@@ -30,7 +23,7 @@ sim::SimParams one_vehicle(sim::SimParams p)
 
 FlightLoop::FlightLoop(FlightSpec spec)
     : spec_(std::move(spec)),
-      path_(path_of(spec_.path)),
+      path_(sim::path_from_msg(spec_.path)),
       sim_(one_vehicle(spec_.sim)),
       estimator_(spec_.ekf),
       controller_(spec_.controller, spec_.policy)

@@ -19,153 +19,6 @@ namespace curvetrack::sim {
 namespace msg = curvetrack_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
-// The sim's own enums carry the codes of idl/SimCommand.idl.
-static_assert(static_cast<std::uint8_t>(CommandKind::kResetPose) == msg::SimCommand_Constants::KIND_RESET_POSE &&
-              static_cast<std::uint8_t>(CommandKind::kResetFrenet) == msg::SimCommand_Constants::KIND_RESET_FRENET &&
-              static_cast<std::uint8_t>(CommandKind::kPause) == msg::SimCommand_Constants::KIND_PAUSE &&
-              static_cast<std::uint8_t>(CommandKind::kResume) == msg::SimCommand_Constants::KIND_RESUME &&
-              static_cast<std::uint8_t>(CommandKind::kSetWind) == msg::SimCommand_Constants::KIND_SET_WIND);
-static_assert(static_cast<std::uint8_t>(GustLevel::kNone) == msg::SimCommand_Constants::GUSTS_NONE &&
-              static_cast<std::uint8_t>(GustLevel::kLight) == msg::SimCommand_Constants::GUSTS_LIGHT &&
-              static_cast<std::uint8_t>(GustLevel::kModerate) == msg::SimCommand_Constants::GUSTS_MODERATE);
-static_assert(msg::EpisodeStart_Constants::KIND_RESET_POSE == msg::SimCommand_Constants::KIND_RESET_POSE &&
-              msg::EpisodeStart_Constants::KIND_RESET_FRENET == msg::SimCommand_Constants::KIND_RESET_FRENET);
-
-std::int64_t seconds_to_stamp_ns(double seconds) { return std::llround(seconds * 1e9); }
-
-namespace {
-template <class M>
-void stamp(M& m, std::int64_t ns, const char* frame)
-{
-  time::to_idl(ns, m.header().stamp());
-  m.header().frame_id(frame);
-}
-}  // namespace
-
-SimCommandData from_msg(const msg::SimCommand& m)
-{
-  SimCommandData c;
-  c.kind = m.kind();
-  c.vehicle = m.vehicle();
-  c.episode = m.episode();
-  c.x = m.x();
-  c.y = m.y();
-  c.psi = m.psi();
-  c.airspeed = m.airspeed();
-  c.path_id = m.path_id();
-  c.s0 = m.s0();
-  c.x_e = m.x_e();
-  c.y_e = m.y_e();
-  c.psi_e = m.psi_e();
-  c.wind_x = m.wind_x();
-  c.wind_y = m.wind_y();
-  c.gusts = m.gusts();
-  c.seed = m.seed();
-  return c;
-}
-
-msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step, std::uint32_t episode,
-                        double altitude_command, bool crashed)
-{
-  msg::SimTruth m;
-  stamp(m, stamp_ns, "enu");
-  m.step(step);
-  m.episode(episode);
-  m.x(t.x);
-  m.y(t.y);
-  m.z(t.z);
-  m.psi(t.psi);
-  m.roll(t.roll);
-  m.pitch(t.pitch);
-  m.airspeed(t.airspeed);
-  m.vx(t.vx);
-  m.vy(t.vy);
-  m.yaw_rate(t.yaw_rate);
-  m.wind_x(t.wind_x);
-  m.wind_y(t.wind_y);
-  m.wind_z(t.wind_z);
-  m.u_v(t.u_v);
-  m.u_w(t.u_w);
-  m.clipped_commands(t.clipped_commands);
-  m.altitude_command(altitude_command);
-  m.crashed(crashed);
-  return m;
-}
-
-msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns)
-{
-  msg::VehicleState m;
-  stamp(m, stamp_ns, "enu");
-  m.x(t.x);
-  m.y(t.y);
-  m.psi(t.psi);
-  m.v(t.airspeed);
-  m.psi_rate(t.yaw_rate);
-  m.wind_x(t.wind_x);
-  m.wind_y(t.wind_y);
-  m.course(std::atan2(t.vy, t.vx));
-  m.ground_speed(std::hypot(t.vx, t.vy));
-  m.covariance().fill(0.0);
-  m.status(msg::VehicleState_Constants::STATUS_OK);
-  return m;
-}
-
-msg::EpisodeStart episode_msg(const EpisodeStartData& e)
-{
-  msg::EpisodeStart m;
-  stamp(m, e.stamp_ns, "enu");
-  m.vehicle(e.vehicle);
-  m.episode(e.episode);
-  m.kind(e.kind);
-  m.path_id(e.path_id);
-  m.s0(e.s0);
-  m.x(e.x);
-  m.y(e.y);
-  m.psi(e.psi);
-  m.x_e(e.x_e);
-  m.y_e(e.y_e);
-  m.psi_e(e.psi_e);
-  return m;
-}
-
-msg::Gnss gnss_msg(const aircraft::GnssSample& s)
-{
-  msg::Gnss m;
-  stamp(m, seconds_to_stamp_ns(s.stamp), "enu");
-  m.fix(s.fix);
-  m.x(s.x);
-  m.y(s.y);
-  m.z(s.z);
-  m.vx(s.vx);
-  m.vy(s.vy);
-  m.vz(s.vz);
-  m.position_std(s.position_std);
-  m.velocity_std(s.velocity_std);
-  return m;
-}
-
-msg::Imu imu_msg(const aircraft::ImuSample& s)
-{
-  msg::Imu m;
-  stamp(m, seconds_to_stamp_ns(s.stamp), "body");
-  m.heading(s.heading);
-  m.roll(s.roll);
-  m.pitch(s.pitch);
-  m.yaw_rate(s.yaw_rate);
-  m.heading_std(s.heading_std);
-  m.yaw_rate_std(s.yaw_rate_std);
-  return m;
-}
-
-msg::Airspeed airspeed_msg(const aircraft::AirspeedSample& s)
-{
-  msg::Airspeed m;
-  stamp(m, seconds_to_stamp_ns(s.stamp), "body");
-  m.airspeed(s.airspeed);
-  m.airspeed_std(s.airspeed_std);
-  return m;
-}
-
 struct SimNode::VehicleIo {
   std::unique_ptr<dds::Publisher<msg::Gnss>> gnss;
   std::unique_ptr<dds::Publisher<msg::Imu>> imu;
@@ -182,14 +35,11 @@ struct SimNode::VehicleIo {
   mutable std::mutex tracking_mutex;
   metrics::RunningRms y_e_all;
   std::optional<metrics::RunningRms> y_e_late;  // from the first sample + kSummaryWindow on
-  // Command slot (command_mutex_).
+  // Realtime command slot (command_mutex_): the latest command of the current episode.
   std::uint32_t episode = 0;
-  bool awaited = false;  // lockstep: this step waits for a command from this vehicle
-  bool ready = false;
   bool have_latest = false;
   double u_v = 0.0, u_w = 0.0;
-  std::atomic<std::uint64_t> ignored{0};
-  std::atomic<std::uint64_t> timeouts{0};
+  std::atomic<std::uint64_t> ignored{0};  // realtime (lockstep: the barrier counts them)
 };
 
 namespace {
@@ -198,10 +48,18 @@ SimParams with_vehicles(SimParams p, const dds::Node& node)
   if (p.vehicles.empty()) p.vehicles.push_back(node.ns());
   return p;
 }
+
+Clock::duration wall_duration(double seconds)
+{
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
 }  // namespace
 
 SimNode::SimNode(dds::Node& node, SimParams params)
-    : node_(node), params_(with_vehicles(std::move(params), node)), sim_(params_)
+    : node_(node),
+      params_(with_vehicles(std::move(params), node)),
+      sim_(params_),
+      barrier_(sim_.vehicle_count(), wall_duration(params_.lockstep_timeout))
 {
   // Latched: a late joiner (an estimator whose reader matched after step 0, a tool) learns the
   // current time at once instead of waiting for, or missing, the next step.
@@ -270,25 +128,27 @@ void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
                             "non-finite u_v/u_w on " + io_[i]->ns + "/control/command" +
                                 " (the last valid command is flown, counted as non_finite_commands)");
   std::unique_lock<std::mutex> lock(command_mutex_);
-  VehicleIo& io = *io_[i];
   if (params_.mode == SimMode::kLockstep) {
-    if (step_open_ && io.awaited && !io.ready && stamp_ns == awaited_stamp_ns_ && m.episode() == io.episode) {
-      io.ready = true;
-      io.u_v = m.u_v();
-      io.u_w = m.u_w();
-      if (--awaiting_ > 0) return;
-      if (delivering_) {  // the step's outputs are still going out: the main thread advances it
+    switch (barrier_.offer(i, stamp_ns, m.episode(), m.u_v(), m.u_w())) {
+      case LockstepBarrier::Reply::kIgnored:
+      case LockstepBarrier::Reply::kAccepted:
+        return;
+      case LockstepBarrier::Reply::kLastWhileDelivering:  // the step's outputs are still going out
         command_cv_.notify_all();
         return;
+      case LockstepBarrier::Reply::kLast: {
+        // The step's last command: advance here, in the DDS receive thread.
+        const auto commands = barrier_.claim();
+        lock.unlock();
+        finish_step(commands);
+        open_step();
+        return;
       }
-      // The step's last command: advance here, in the DDS receive thread.
-      const auto commands = claim_step();
-      lock.unlock();
-      finish_step(commands);
-      open_step();
-      return;
     }
-  } else if (m.episode() == io.episode) {
+    return;
+  }
+  VehicleIo& io = *io_[i];
+  if (m.episode() == io.episode) {
     io.have_latest = true;
     io.u_v = m.u_v();
     io.u_w = m.u_w();
@@ -314,10 +174,8 @@ void SimNode::on_sim_command(std::size_t i, const msg::SimCommand& m)
 
 void SimNode::on_path(std::size_t i, const msg::Path& m)
 {
-  std::vector<Eigen::Vector2d> points;
-  for (const auto& p : m.control_points()) points.emplace_back(p.x(), p.y());
   try {
-    path::Path path(std::move(points), m.closed());
+    path::Path path = path_from_msg(m);
     std::lock_guard<std::mutex> lock(sim_mutex_);
     sim_.set_path(i, m.path_id(), std::isfinite(m.v_d()) ? m.v_d() : 0.0, std::move(path));
   } catch (const std::exception& e) {
@@ -458,9 +316,7 @@ void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
     if (io.truth->matched_count() > 0) add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
     if (io.state) add(io.state, perfect_state_msg(o.truth, t_ns));
   }
-  msg::Clock c;
-  time::to_idl(t_ns, c.clock());
-  add(clock_pub_, c);
+  add(clock_pub_, clock_msg(t_ns));
   deliver(std::move(p));
 }
 
@@ -470,9 +326,8 @@ void SimNode::deliver(std::vector<Publication> publications)
   while (i < publications.size() && publications[i].write()) ++i;
   if (params_.mode == SimMode::kLockstep && i == publications.size()) {
     std::lock_guard<std::mutex> lock(command_mutex_);
-    delivering_ = false;
     // Every awaited command came during the writes (or none is awaited): the main thread advances.
-    if (step_open_ && awaiting_ == 0) command_cv_.notify_all();
+    if (barrier_.delivered()) command_cv_.notify_all();
     return;
   }
   if (i == publications.size()) return;
@@ -535,8 +390,8 @@ void SimNode::update_diagnostics()
     resets += c.resets;
     unflyable += c.unflyable_commands;
     crashes += c.crashes;
-    timeouts += io_[i]->timeouts;
-    ignored += io_[i]->ignored;
+    timeouts += barrier_.timeouts(i);
+    ignored += barrier_.ignored(i) + io_[i]->ignored;
     if (sim_.ground(i).crashed) crashed += (crashed.empty() ? "" : ", ") + sim_.vehicle_name(i);
   }
   if (!sim_.first_unflyable().empty())
@@ -570,18 +425,6 @@ bool SimNode::run_complete() const
   return params_.duration > 0 && sim_.time_ns() >= std::llround(params_.duration * 1e9);
 }
 
-SimNode::StepCommands SimNode::claim_step()
-{
-  StepCommands commands(io_.size());
-  for (std::size_t i = 0; i < io_.size(); ++i) {
-    VehicleIo& io = *io_[i];
-    if (io.awaited && io.ready) commands[i] = std::make_pair(io.u_v, io.u_w);
-    io.awaited = false;
-  }
-  step_open_ = false;
-  return commands;
-}
-
 void SimNode::finish_step(const StepCommands& commands)
 {
   std::lock_guard<std::mutex> lock(sim_mutex_);
@@ -605,23 +448,15 @@ void SimNode::open_step()
   }
   if (over) {  // (command_mutex_ is never taken under sim_mutex_: update_diagnostics nests them the other way)
     std::lock_guard<std::mutex> lock(command_mutex_);
-    finished_ = true;
+    barrier_.finish();
     command_cv_.notify_all();
     return;
   }
+  std::vector<LockstepBarrier::Expectation> expected(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) expected[i] = {out[i].running, out[i].episode};
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
-    awaited_stamp_ns_ = t_ns;
-    awaiting_ = 0;
-    for (std::size_t i = 0; i < io_.size(); ++i) {
-      io_[i]->episode = out[i].episode;
-      io_[i]->awaited = out[i].running;
-      io_[i]->ready = false;
-      if (out[i].running) ++awaiting_;
-    }
-    ++step_serial_;
-    step_open_ = true;
-    delivering_ = true;
+    barrier_.open(t_ns, expected);
   }
   // Commands for this step can only follow these outputs: the step is open before they leave.
   publish(out, t_ns);
@@ -629,16 +464,14 @@ void SimNode::open_step()
 
 int SimNode::run_lockstep()
 {
-  const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.lockstep_timeout));
   open_step();
   std::unique_lock<std::mutex> lock(command_mutex_);
-  std::uint64_t watched = step_serial_;
-  auto deadline = Clock::now() + timeout;
+  barrier_.restart_timeout(Clock::now());
   auto last_diag = Clock::now();
-  while (!finished_) {
+  while (!barrier_.finished()) {
     // In slices, so a SIGINT/SIGTERM and the diagnostics are served without a callback into this object.
     command_cv_.wait_for(lock, std::chrono::milliseconds(50), [&] {
-      return finished_ || !pending_publications_.empty() || (step_open_ && !delivering_ && awaiting_ == 0);
+      return barrier_.finished() || !pending_publications_.empty() || barrier_.releasable();
     });
     if (!pending_publications_.empty()) {  // outputs a reader has not made room for yet
       std::deque<Publication> rest;
@@ -646,8 +479,8 @@ int SimNode::run_lockstep()
       lock.unlock();
       deliver_pending(std::move(rest));
       lock.lock();
-      delivering_ = false;
-      deadline = Clock::now() + timeout;  // the step's commands can only come now
+      barrier_.delivered();
+      barrier_.restart_timeout(Clock::now());  // the step's commands can only come now
       continue;
     }
     const auto now = Clock::now();
@@ -655,31 +488,23 @@ int SimNode::run_lockstep()
       update_diagnostics();
       last_diag = now;
     }
-    if (finished_) break;
-    if (step_serial_ != watched) {  // the callbacks are advancing: a new deadline for the new step
-      watched = step_serial_;
-      deadline = now + timeout;
-    }
-    if (!step_open_ || delivering_) continue;  // a callback is advancing, or the outputs are going out
-    const bool complete = awaiting_ == 0;      // nobody awaited, or every command came during the writes
-    const bool stopping = dds::Shutdown::requested();
-    if (!(complete || stopping || now >= deadline)) continue;
-    if (!complete && !stopping)
-      for (auto& io : io_)
-        if (io->awaited && !io->ready) {  // steps with its last command
-          ++io->timeouts;
-          service::log::warn_once("sim:timeout:" + io->ns,
-                                  "lockstep timeout: no " + io->ns + "/control/command for the step at t = " +
-                                      std::to_string(static_cast<double>(awaited_stamp_ns_) * 1e-9) + " s within " +
-                                      std::to_string(params_.lockstep_timeout) + " s; stepping with the last command");
-        }
-    const auto commands = claim_step();
+    if (barrier_.finished()) break;
+    const LockstepBarrier::Verdict verdict = barrier_.poll(now, dds::Shutdown::requested());
+    if (verdict == LockstepBarrier::Verdict::kWait) continue;
+    if (verdict == LockstepBarrier::Verdict::kReleaseTimedOut)
+      for (const std::size_t i : barrier_.missing()) {  // steps with its last command
+        const std::string& ns = io_[i]->ns;
+        service::log::warn_once("sim:timeout:" + ns,
+                                "lockstep timeout: no " + ns + "/control/command for the step at t = " +
+                                    std::to_string(static_cast<double>(barrier_.stamp_ns()) * 1e-9) + " s within " +
+                                    std::to_string(params_.lockstep_timeout) + " s; stepping with the last command");
+      }
+    const auto commands = barrier_.claim();
     lock.unlock();
     finish_step(commands);
     open_step();
     lock.lock();
-    watched = step_serial_;
-    deadline = Clock::now() + timeout;
+    barrier_.restart_timeout(Clock::now());
   }
   return 0;
 }
@@ -854,8 +679,8 @@ std::string SimNode::summary() const
     s << "    episode: " << sim_.episode(i) << "\n";
     s << "    clipped_commands: " << c.clipped_commands << "\n";
     s << "    non_finite_commands: " << c.non_finite_commands << "\n";
-    s << "    lockstep_timeouts: " << io_[i]->timeouts << "\n";
-    s << "    ignored_commands: " << io_[i]->ignored << "\n";
+    s << "    lockstep_timeouts: " << barrier_.timeouts(i) << "\n";
+    s << "    ignored_commands: " << barrier_.ignored(i) + io_[i]->ignored << "\n";
     s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
     s << "    unflyable_commands: " << c.unflyable_commands << "\n";
     const GroundState& g = sim_.ground(i);

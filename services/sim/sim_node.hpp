@@ -18,34 +18,15 @@
 // Before the Fast DDS headers: included after them, Eigen 3.4 fails on the Vector2d brace
 // initialisation in path/bspline.hpp.
 #include "sim/sim.hpp"
+#include "sim/sim_messages.hpp"
 
-#include "curvetrack_msgs/Airspeed.h"
-#include "curvetrack_msgs/Clock.h"
 #include "curvetrack_msgs/ControlCommand.h"
-#include "curvetrack_msgs/EpisodeStart.h"
-#include "curvetrack_msgs/Gnss.h"
-#include "curvetrack_msgs/Imu.h"
-#include "curvetrack_msgs/Path.h"
-#include "curvetrack_msgs/SimCommand.h"
-#include "curvetrack_msgs/SimTruth.h"
 #include "curvetrack_msgs/TrackingStatus.h"
-#include "curvetrack_msgs/VehicleState.h"
 #include "dds/node.hpp"
 #include "service/diagnostics.hpp"
+#include "sim/lockstep_barrier.hpp"
 
 namespace curvetrack::sim {
-
-// Message conversions (pure, tested without DDS).
-SimCommandData from_msg(const curvetrack_msgs::msg::SimCommand& m);
-curvetrack_msgs::msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step,
-                                         std::uint32_t episode, double altitude_command = 0.0, bool crashed = false);
-// The perfect state of publish_state: truth, zero covariance, status OK.
-curvetrack_msgs::msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns);
-curvetrack_msgs::msg::EpisodeStart episode_msg(const EpisodeStartData& e);
-curvetrack_msgs::msg::Gnss gnss_msg(const aircraft::GnssSample& s);
-curvetrack_msgs::msg::Imu imu_msg(const aircraft::ImuSample& s);
-curvetrack_msgs::msg::Airspeed airspeed_msg(const aircraft::AirspeedSample& s);
-std::int64_t seconds_to_stamp_ns(double seconds);
 
 class SimNode {
  public:
@@ -67,8 +48,7 @@ class SimNode {
   void wait_for_peers();
   void wait_for_recorder(const std::chrono::steady_clock::time_point& deadline);
   void on_tracking(std::size_t vehicle, const curvetrack_msgs::msg::TrackingStatus& msg);
-  // Per vehicle, the (u_v, u_w) a step flies; none: the vehicle keeps its last command.
-  using StepCommands = std::vector<std::optional<std::pair<double, double>>>;
+  using StepCommands = LockstepBarrier::StepCommands;
   int run_lockstep();
   void run_realtime();
   // Lockstep transitions, run by whichever thread completes a step: the command callback that
@@ -76,7 +56,6 @@ class SimNode {
   // step), or the main thread on a timeout or a step that awaits nobody.
   void finish_step(const StepCommands& commands);
   void open_step();
-  StepCommands claim_step();  // command_mutex_ held
   bool run_complete() const;  // max_steps or duration reached (sim_mutex_ held)
   // One sample to write; a full keep_all history makes write() fail (QosPreset::keep_all).
   struct Publication {
@@ -102,16 +81,10 @@ class SimNode {
   std::unique_ptr<dds::Publisher<curvetrack_msgs::msg::Clock>> clock_pub_;
   std::unique_ptr<service::Diagnostics> diagnostics_;
 
-  // Command slots (lockstep key / realtime latest), guarded by command_mutex_.
+  // The lockstep barrier and the realtime command slots, guarded by command_mutex_.
   std::mutex command_mutex_;
   std::condition_variable command_cv_;
-  std::int64_t awaited_stamp_ns_ = -1;
-  // Lockstep: the open step (its commands are awaited) and its number; finished_ once the run ends.
-  bool step_open_ = false;
-  bool delivering_ = false;  // the open step's outputs are being written: no command advances it yet
-  std::size_t awaiting_ = 0;
-  std::uint64_t step_serial_ = 0;
-  bool finished_ = false;
+  LockstepBarrier barrier_;
   std::atomic<std::uint64_t> rejected_paths_{0};
   std::deque<Publication> pending_publications_;   // command_mutex_: handed to the main thread
   std::atomic<std::uint64_t> throttled_steps_{0};  // steps whose outputs waited for a reader

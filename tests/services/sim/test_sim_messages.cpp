@@ -1,7 +1,7 @@
-// The sim's DDS message mapping (pure functions: no DDS entity is created).
+// The sim's message conversions (pure functions: no DDS entity is created).
 #include <gtest/gtest.h>
 
-#include "sim/sim_node.hpp"
+#include "sim/sim_messages.hpp"
 #include "time/time_point.hpp"
 
 using namespace curvetrack::sim;
@@ -60,4 +60,28 @@ TEST(SimMessages, SimCommandFieldsMapOneToOne)
   EXPECT_EQ(c.y_e, -3.0);
   EXPECT_EQ(c.gusts, 2);
   EXPECT_EQ(c.seed, 77u);
+}
+
+TEST(SimMessages, APathIsRebuiltFromItsControlPointsAndABadOneIsRefused)
+{
+  curvetrack_msgs::msg::Path m;
+  m.closed(false);
+  for (int i = 0; i < 5; ++i) {
+    curvetrack_msgs::msg::Point2 p;
+    p.x(100.0 * i);
+    p.y(i % 2 == 0 ? 0.0 : 50.0);
+    m.control_points().push_back(p);
+  }
+  const curvetrack::path::Path path = path_from_msg(m);
+  EXPECT_FALSE(path.closed());
+  ASSERT_EQ(path.control_points().size(), 5u);
+  EXPECT_EQ(path.control_points()[3].x(), 300.0);
+  EXPECT_EQ(path.control_points()[3].y(), 50.0);
+  m.control_points().resize(3);  // an open cubic B-spline needs 4
+  EXPECT_THROW(path_from_msg(m), std::invalid_argument);
+}
+
+TEST(SimMessages, ClockCarriesTheStepStamp)
+{
+  EXPECT_EQ(curvetrack::time::from_idl(clock_msg(1'020'000'000).clock()), 1'020'000'000);
 }
