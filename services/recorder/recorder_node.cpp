@@ -69,7 +69,7 @@ RecorderNode::RecorderNode(dds::Node& node, const RecorderParams& params, std::o
                                               parse_schema_encoding(params_.schema_encoding));
   own_participant_ = dds::Graph::participant_id(node_);
   graph_ = std::make_unique<dds::Graph>(node_);
-  log_ << "[recorder] writing " << params_.output << std::endl;
+  log_ << "[recorder] writing " << params_.output << " (schemas: " << params_.schema_encoding << ")" << std::endl;
 }
 
 RecorderNode::~RecorderNode() = default;

@@ -61,9 +61,10 @@ class RecordingWriter {
   // discovered (curvetrack_msgs::msg::dds_::Path_). With omgidl the schema is named after the IDL
   // struct (curvetrack_msgs::msg::Path: omgidl names a type the schema text defines), with ros2msg
   // after the ROS 2 interface (curvetrack_msgs/msg/Path, as rosbag2 does); the DDS name goes into
-  // the dds_type metadata. `offered` is the QoS of each writer seen (ros2msg: offered_qos_profiles;
-  // empty: qos). Throws std::invalid_argument if the type's schema is not known
-  // (curvetrack_msgs::self_contained_idl, curvetrack_msgs::ros2msg_schema).
+  // the dds_type metadata. `offered` is the QoS of each writer known now (ros2msg:
+  // offered_qos_profiles, written once with the channel; empty: qos). Throws
+  // std::invalid_argument if the type's schema is not known (curvetrack_msgs::self_contained_idl,
+  // curvetrack_msgs::ros2msg_schema).
   std::uint16_t add_topic(const std::string& topic, const std::string& dds_topic, const std::string& type_name,
                           const dds::QosPreset& qos, const std::vector<dds::QosPreset>& offered = {});
 

@@ -125,12 +125,14 @@ class Tools : public ::testing::Test {
         << recorder->describe();
     recorder->signal(SIGINT);
     EXPECT_EQ(recorder->wait_for_exit(20s), std::optional<int>(0)) << recorder->describe();
+    last_recorder_output_ = recorder->output();
     probe->signal(SIGTERM);
     probe->wait_for_exit(10s);
     return file;
   }
 
   std::string dir_;
+  std::string last_recorder_output_;  // what record_probe's recorder printed
 };
 
 }  // namespace
@@ -207,6 +209,7 @@ TEST_F(Tools, Ros2msgRecordingDecodesFieldForFieldLikeTheOmgidlOneWithFoxglovesL
   const int count = 3;
   const std::string omgidl = record_probe("omgidl.mcap", "/enc", 33, count);
   const std::string ros2msg = record_probe("ros2msg.mcap", "/enc", 33, count, {"--schema-encoding", "ros2msg"});
+  EXPECT_NE(last_recorder_output_.find("(schemas: ros2msg)"), std::string::npos) << last_recorder_output_;
   const auto checks = sample_checks("/enc", 33);
 
   // Our reader: the ros2 profile, ros2msg schemas built from idl/ros2, rosbag2's QoS metadata, the
