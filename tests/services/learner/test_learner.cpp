@@ -5,90 +5,22 @@
 #include <fstream>
 #include <set>
 
-#include "control/irl_controller.hpp"
-#include "learner/admissibility_probe.hpp"
 #include "config/parameter_set.hpp"
+#include "control/irl_controller.hpp"
 #include "core/input_error.hpp"
+#include "learner/admissibility_probe.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/episode_scheduler.hpp"
 #include "learner/learner.hpp"
+#include "learner_test_support.hpp"
 #include "learning/closed_loop.hpp"
 #include "path/path_file.hpp"
 #include "support/process.hpp"
 #include "time/time_point.hpp"
 
 using namespace curvetrack;
+using namespace curvetrack::test;
 namespace msg = curvetrack_msgs::msg;
-
-namespace {
-
-const std::string kTrainingPath = std::string(CURVETRACK_SOURCE_DIR) + "/deploy/paths/training.yaml";
-
-learner::LearnerParams small_params()
-{
-  learner::LearnerParams p;
-  p.batch_size = 60;
-  p.max_iterations = 5;
-  return p;
-}
-
-msg::IrlSample to_message(const learning::IrlSample& s, std::uint32_t episode = 0, double stamp = 0.0)
-{
-  msg::IrlSample m;
-  time::to_idl(time::seconds_to_nanoseconds(stamp), m.header().stamp());
-  m.policy_version(s.policy_version);
-  m.episode(episode);
-  for (int i = 0; i < 3; ++i) {
-    m.e_start()[i] = s.e_start[i];
-    m.e_end()[i] = s.e_end[i];
-  }
-  m.rho(s.rho);
-  m.interval(s.interval);
-  return m;
-}
-
-// On-policy samples of the learner's current policy, flown on the kinematic model.
-std::vector<msg::IrlSample> fly_samples(const learner::PolicyLearner& l, int episodes, std::uint64_t seed)
-{
-  const path::Path path = path::load_path_file(kTrainingPath).path;
-  control::CriticPolicy policy;
-  policy.basis = std::shared_ptr<const control::CriticBasis>(control::make_basis(l.basis().name(), l.basis().params()));
-  policy.weights = l.weights();
-  control::IrlController controller(policy);
-  learning::EpisodeRunner runner(path);
-  learning::StartSampler sampler(path, learning::StartBox{}, seed);
-  std::vector<msg::IrlSample> out;
-  for (int e = 0; e < episodes; ++e) {
-    const learning::TrackingStart start = sampler.next(19.0 * 10.0);
-    learning::EpisodeSettings es;
-    es.duration = 10.0;
-    es.s0 = start.s0;
-    es.e0 = start.e0;
-    es.sample_interval = 0.1;
-    es.sample_spacing = 0.5;
-    es.policy_version = l.version();
-    for (const auto& s : runner.run(controller, es).samples) out.push_back(to_message(s));
-  }
-  return out;
-}
-
-msg::Path path_message(std::uint32_t id = 1)
-{
-  const path::PathFile pf = path::load_path_file(kTrainingPath);
-  msg::Path m;
-  m.path_id(id);
-  m.closed(false);
-  m.v_d(19.0);
-  for (const auto& c : pf.path.control_points()) {
-    msg::Point2 p;
-    p.x(c.x());
-    p.y(c.y());
-    m.control_points().push_back(p);
-  }
-  return m;
-}
-
-}  // namespace
 
 TEST(PolicyLearner, StartsWithTheLqrPolicyAsVersionOne)
 {
