@@ -12,18 +12,13 @@
 #include "curvetrack_msgs/VehicleState.h"
 #include "dds/node.hpp"
 #include "estimator/estimator.hpp"
+#include "estimator/estimator_messages.hpp"
 #include "estimator/estimator_params.hpp"
 #include "service/diagnostics.hpp"
 #include "service/service_clock.hpp"
 #include "time/clock.hpp"
 
 namespace curvetrack::estimator {
-
-// Message conversions (pure).
-estimation::GnssMeasurement from_msg(const curvetrack_msgs::msg::Gnss& m);
-estimation::ImuMeasurement from_msg(const curvetrack_msgs::msg::Imu& m);
-estimation::AirspeedMeasurement from_msg(const curvetrack_msgs::msg::Airspeed& m);
-curvetrack_msgs::msg::VehicleState state_msg(const StateData& s, std::int64_t stamp_ns);
 
 class EstimatorNode {
  public:

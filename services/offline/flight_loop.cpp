@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "estimator/estimator_node.hpp"
+#include "estimator/estimator_messages.hpp"
 #include "sim/sim_messages.hpp"
 
 namespace curvetrack::offline {

@@ -12,7 +12,7 @@
 #include "core/input_error.hpp"
 #include "estimation/chi_square.hpp"
 #include "estimator/estimator.hpp"
-#include "estimator/estimator_node.hpp"
+#include "estimator/estimator_messages.hpp"
 #include "estimator/estimator_params.hpp"
 #include "sim/sim.hpp"
 
@@ -264,6 +264,38 @@ TEST(Estimator, StateMessageCarriesCovarianceAndStatus)
   EXPECT_EQ(m.covariance()[0], 2.5);
   EXPECT_EQ(m.covariance()[48], 0.1);
   EXPECT_EQ(m.status(), 1);
+}
+
+TEST(Estimator, SensorMessagesBecomeMeasurementsStampedInSeconds)
+{
+  curvetrack_msgs::msg::Gnss g;
+  g.header().stamp().sec(12);
+  g.header().stamp().nanosec(250'000'000);
+  g.fix(false);
+  g.x(10.0);
+  g.vy(-2.0);
+  g.position_std(1.5);
+  const estimation::GnssMeasurement gm = estimator::from_msg(g);
+  EXPECT_DOUBLE_EQ(gm.stamp, 12.25);
+  EXPECT_FALSE(gm.fix);
+  EXPECT_EQ(gm.x, 10.0);
+  EXPECT_EQ(gm.vy, -2.0);
+  EXPECT_EQ(gm.position_std, 1.5);
+  curvetrack_msgs::msg::Imu i;
+  i.header().stamp().sec(3);
+  i.heading(0.5);
+  i.yaw_rate_std(0.01);
+  const estimation::ImuMeasurement im = estimator::from_msg(i);
+  EXPECT_DOUBLE_EQ(im.stamp, 3.0);
+  EXPECT_EQ(im.heading, 0.5);
+  EXPECT_EQ(im.yaw_rate_std, 0.01);
+  curvetrack_msgs::msg::Airspeed a;
+  a.header().stamp().nanosec(20'000'000);
+  a.airspeed(19.5);
+  const estimation::AirspeedMeasurement am = estimator::from_msg(a);
+  EXPECT_DOUBLE_EQ(am.stamp, 0.02);
+  EXPECT_EQ(am.airspeed, 19.5);
+  EXPECT_DOUBLE_EQ(estimator::stamp_seconds(a.header().stamp()), 0.02);
 }
 
 TEST(EstimatorParams, ClockModeNeedsSimTimeAndEkfFieldsAreRead)
