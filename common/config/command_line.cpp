@@ -14,7 +14,7 @@ bool is_reserved(const std::string& flag)
 {
   static const std::vector<std::string> kReserved{
       "--ns",   "--name", "--params-file", "-p", "--param", "--dds-profile", "--security", "--enclave",
-      "--help", "-h",     "--ros-args",    "--", "-r",      "--remap"};
+      "--help", "-h",     "--ros-args",    "--", "-r",      "--remap",       "--check"};
   for (const auto& r : kReserved)
     if (flag == r) return true;
   return false;
@@ -127,6 +127,9 @@ Parameters parse(const std::vector<std::string>& args, const Schema& schema, con
       if (!std::filesystem::is_directory(out.security_keystore, ec))
         throw InputError(out.security_keystore, "--security", 0,
                          "DDS Security keystore not found (make one with deploy/security/make-keystore.sh)");
+    } else if (flag == "--check") {
+      if (inline_value) throw cli_error(flag, "--check takes no value");
+      out.check = true;
     } else if (flag == "--enclave") {
       out.security_enclave = take_value("NAME");
     } else if (flag == "-r" || flag == "--remap") {
@@ -191,6 +194,7 @@ std::string help_text(const std::string& program, const Schema& schema, const Co
       {"--security KEYSTORE",
        "DDS Security: authenticate, check permissions, encrypt (deploy/security/make-keystore.sh)"},
       {"--enclave NAME", "the keystore's identity to use (default the node's name, e.g. /uav1/controller)"},
+      {"--check", "check the parameters and the files they name, print them as a params file, exit (start nothing)"},
       {"-h, --help", "print this help and exit"}};
   for (const auto& f : extra.flags()) {
     std::string doc = f.doc;
@@ -205,6 +209,13 @@ std::string help_text(const std::string& program, const Schema& schema, const Co
   out << "\nparameters (" << schema.service() << ": ros__parameters: ... in a params file, or -p KEY:=VALUE):\n"
       << schema.help_table();
   return out.str();
+}
+
+void exit_if_checked(const Parameters& args)
+{
+  if (!args.check) return;
+  std::cout << args.values.to_yaml(args.node()) << std::flush;
+  std::exit(0);
 }
 
 void exit_with_input_error(const std::string& program, const InputError& e)

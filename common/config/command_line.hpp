@@ -8,6 +8,8 @@
 //   --security KEYSTORE     DDS Security with the keystore's enclave of this node (dds/security.hpp)
 //   --enclave NAME          that enclave, if not the node's fully qualified name
 //   --help, -h              usage, flags and the parameter table, exit 0
+//   --check                 check the parameters and what the service loads before it starts
+//                           (exit_if_checked), print them as a params file, exit 0; start nothing
 // plus the service's own flags (CommandLine). ROS 2 spellings are accepted too: --ros-args and
 // "--" are skipped, -r __ns:=NS and -r __node:=NAME set the namespace and name.
 //
@@ -82,6 +84,7 @@ struct Parameters {
   std::vector<std::string> params_files;
   ParameterSet values;
   bool help = false;  // --help was given: nothing else was parsed or loaded
+  bool check = false;  // --check was given: the main calls exit_if_checked() before it starts
 
   // "/uav1/controller": the node name params-file blocks are matched against.
   std::string node() const;
@@ -100,6 +103,11 @@ std::string help_text(const std::string& program, const Schema& schema, const Co
 // parse() for main(): names the logger after the program and reads its level (log::init); prints
 // --help to stdout and exits 0; logs an InputError (a bad CURVETRACK_LOG_LEVEL too) and exits 2.
 Parameters parse_or_exit(int argc, const char* const* argv, const Schema& schema, const CommandLine& extra = {});
+
+// --check: called by a main once everything it checks before DDS is loaded (parameters, cross-key
+// rules, the files they name). If --check was given, prints the effective parameters as a params
+// file for the node to stdout and exits 0; else returns.
+void exit_if_checked(const Parameters& args);
 
 // The typed-struct form: P has `static Schema schema()` and `static P from(const ParameterSet&)`
 // (which may throw InputError for cross-key checks, e.g. via ParameterSet::error).

@@ -26,6 +26,7 @@ int main(int argc, char** argv)
     return service::kExitBadInput;
   }
   const bool use_sim_time = args.values.get_bool("use_sim_time");
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     service::ServiceClock clock(node, use_sim_time);

@@ -26,6 +26,7 @@ int main(int argc, char** argv)
     service::log::error(e.what());
     return service::kExitBadInput;
   }
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     learner::LearnerNode service(node, params, resume, initial);

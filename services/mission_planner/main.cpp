@@ -25,6 +25,7 @@ int main(int argc, char** argv)
     service::log::error(first.error);
     return service::kExitBadInput;
   }
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     mission_planner::MissionPlannerNode service(node, params, std::move(planner));

@@ -65,6 +65,7 @@ int main(int argc, char** argv)
   if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
     config::exit_with_input_error(
         argv[0], InputError("<command line>", "output", 0, "folder '" + folder.string() + "' does not exist"));
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     recorder::RecorderNode recorder(node, params, std::cout);

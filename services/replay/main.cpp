@@ -26,6 +26,7 @@ int main(int argc, char** argv)
   } catch (const InputError& e) {
     config::exit_with_input_error(argv[0], e);
   }
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     try {
       dds::Node node(service::node_options(args));

@@ -16,6 +16,7 @@ int main(int argc, char** argv)
   // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
   auto& args = parsed.args;
   auto& params = parsed.params;
+  config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     sim::SimNode sim(node, params);

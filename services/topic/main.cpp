@@ -26,6 +26,7 @@ int main(int argc, char** argv)
   } catch (const std::invalid_argument& e) {
     config::exit_with_input_error(argv[0], InputError("<command line>", "--type", 0, e.what()));
   }
+  config::exit_if_checked(args);  // --check: the command line passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
     return topic::run_topic(node, command, std::cout, std::cerr);

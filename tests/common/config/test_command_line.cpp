@@ -193,3 +193,15 @@ TEST(CommandLineDeathTest, ParseOrExitExitsWithCode2OnBadInputAnd0OnHelp)
       },
       testing::ExitedWithCode(0), "");
 }
+
+TEST(CommandLine, CheckIsASwitchThatStillParsesEverythingElse)
+{
+  EXPECT_FALSE(parse({}, schema()).check);
+  const Parameters p = parse({"--check", "-p", "control_rate:=25"}, schema());
+  EXPECT_TRUE(p.check);
+  EXPECT_DOUBLE_EQ(p.values.get_double("control_rate"), 25.0);  // checked: parsed, not skipped as --help is
+  EXPECT_EQ(error_of({"--check", "-p", "control_rate:=fast"}).key(), "control_rate");
+  const InputError e = error_of({"--check=yes"});
+  EXPECT_EQ(e.key(), "--check");
+  EXPECT_NE(e.detail().find("takes no value"), std::string::npos);
+}
