@@ -7,6 +7,7 @@
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml kind:=plos      # or nlgl, bs, npfg
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml policy:=my_policy.yaml duration:=60
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml record:=run.mcap  # recorded from step 0
+#   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml mode:=realtime    # 50 Hz of wall time
 #   deploy/curvetrack-launch deploy/launch/fly_fixed_wing.yaml --help          # the arguments
 arguments:
   kind: {default: irl, choices: [irl, plos, nlgl, bs, npfg], doc: "controller law"}
@@ -14,6 +15,7 @@ arguments:
   duration: {default: 120.0, doc: "sim seconds to fly"}
   heading_source: {default: heading, choices: [heading, course], doc: "angle of the tracking error (course: ground velocity, for wind)"}
   record: {default: "", doc: "an MCAP file to record the flight to (relative: to the working directory); the sim waits for the recorder"}
+  mode: {default: lockstep, choices: [lockstep, realtime], doc: "the sim's loop: lockstep, or realtime (50 Hz wall clock; no wait for the recorder or the loop: the recording and the loop's first answers may miss the first steps)"}
 grace_period: 5.0
 services:
   - name: planner
@@ -44,5 +46,5 @@ services:
     executable: curvetrack-sim
     namespace: /uav1
     params_files: [$(repo)/deploy/params/sim_fixed_wing.yaml, $(repo)/deploy/params/airframe_hil.yaml]
-    parameters: {duration: $(arg duration), initial_poses: [0.0, 0.0, 0.0, 15.0], wait_for_recorder: "$(if $(arg record) recorder)"}
+    parameters: {mode: $(arg mode), duration: $(arg duration), initial_poses: [0.0, 0.0, 0.0, 15.0], wait_for_recorder: "$(if $(arg record) recorder)"}
     exit_with: true

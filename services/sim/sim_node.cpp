@@ -38,6 +38,7 @@ struct SimNode::VehicleIo {
   // Realtime command slot (command_mutex_): the latest command of the current episode.
   std::uint32_t episode = 0;
   bool have_latest = false;
+  std::int64_t latest_stamp_ns = -1;  // realtime: the state_stamp of the newest command
   double u_v = 0.0, u_w = 0.0;
   std::atomic<std::uint64_t> ignored{0};  // realtime (lockstep: the barrier counts them)
 };
@@ -59,7 +60,8 @@ SimNode::SimNode(dds::Node& node, SimParams params)
     : node_(node),
       params_(with_vehicles(std::move(params), node)),
       sim_(params_),
-      barrier_(sim_.vehicle_count(), wall_duration(params_.lockstep_timeout))
+      barrier_(sim_.vehicle_count(), wall_duration(params_.lockstep_timeout)),
+      loop_timing_(sim_.vehicle_count())
 {
   // Latched: a late joiner (an estimator whose reader matched after step 0, a tool) learns the
   // current time at once instead of waiting for, or missing, the next step.
@@ -88,7 +90,9 @@ SimNode::SimNode(dds::Node& node, SimParams params)
     const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
     io.command_sub = node_.create_subscription<msg::ControlCommand>(
         ns + "/control/command", dds::QosPreset::reliable_durable(10),
-        [this, i](const msg::ControlCommand& m, const dds::MessageInfo&) { on_command(i, m); });
+        [this, i](const msg::ControlCommand& m, const dds::MessageInfo& info) {
+          on_command(i, m, info.reception_timestamp_ns);
+        });
     io.sim_command_sub = node_.create_subscription<msg::SimCommand>(
         ns + "/sim/command", dds::QosPreset::reliable(10),
         [this, i](const msg::SimCommand& m, const dds::MessageInfo&) { on_sim_command(i, m); });
@@ -119,7 +123,7 @@ SimNode::~SimNode()
   }
 }
 
-void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
+void SimNode::on_command(std::size_t i, const msg::ControlCommand& m, std::int64_t arrival_ns)
 {
   if (!dds::accept_stamp(node_, io_[i]->ns + "/control/command", "state_stamp", m.state_stamp())) return;
   const std::int64_t stamp_ns = time::from_idl(m.state_stamp());
@@ -150,8 +154,10 @@ void SimNode::on_command(std::size_t i, const msg::ControlCommand& m)
   VehicleIo& io = *io_[i];
   if (m.episode() == io.episode) {
     io.have_latest = true;
+    io.latest_stamp_ns = stamp_ns;
     io.u_v = m.u_v();
     io.u_w = m.u_w();
+    loop_timing_.command_arrived(i, stamp_ns, arrival_ns);
     return;
   }
   ++io.ignored;
@@ -514,6 +520,7 @@ void SimNode::run_realtime()
   const auto wall_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(params_.dt / params_.realtime_factor));
   const auto start = Clock::now();
+  const std::int64_t timed_from = seconds_to_stamp_ns(params_.realtime_loop_from);  // LoopTiming
   auto last_diag = start;
   while (!dds::Shutdown::requested()) {
     {
@@ -533,6 +540,10 @@ void SimNode::run_realtime()
         io_[i]->episode = out[i].episode;
         if (out[i].episode_start) io_[i]->have_latest = false;  // a command for the old episode is void
       }
+      if (t_ns >= timed_from)
+        loop_timing_.step_published(t_ns, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                              std::chrono::system_clock::now().time_since_epoch())
+                                              .count());
     }
     publish(out, t_ns);
     StepCommands commands(io_.size());
@@ -542,7 +553,10 @@ void SimNode::run_realtime()
     {
       std::lock_guard<std::mutex> lock(command_mutex_);
       for (std::size_t i = 0; i < io_.size(); ++i)
-        if (io_[i]->have_latest) commands[i] = std::make_pair(io_[i]->u_v, io_[i]->u_w);
+        if (io_[i]->have_latest) {
+          commands[i] = std::make_pair(io_[i]->u_v, io_[i]->u_w);
+          if (out[i].running && t_ns >= timed_from) loop_timing_.step_flown(i, io_[i]->latest_stamp_ns == t_ns);
+        }
     }
     finish_step(commands);
     if (Clock::now() - last_diag > std::chrono::milliseconds(200)) {
@@ -670,6 +684,13 @@ std::string SimNode::summary() const
     << "  # steps whose outputs waited for a reader's acknowledgments\n";
   s << "unpublished_samples: " << unpublished_.load() << "\n";
   s << "clock_published: " << clock_pub_->published_count() << "\n";
+  if (params_.mode == SimMode::kRealtime) {
+    s << "realtime_loop:  # a step's outputs written -> the first command answering it arrives here [ms], from t = "
+      << params_.realtime_loop_from << " s\n";
+    s << "  latency_ms: {samples: " << loop_timing_.samples() << ", p50: " << loop_timing_.percentile_ms(50)
+      << ", p99: " << loop_timing_.percentile_ms(99) << ", max: " << loop_timing_.max_ms() << "}\n";
+    s << "  missed_periods: " << loop_timing_.missed() << "  # steps flown with an older command of the episode\n";
+  }
   s << "vehicles:\n";
   for (std::size_t i = 0; i < io_.size(); ++i) {
     const VehicleCounters& c = sim_.counters(i);
@@ -681,6 +702,7 @@ std::string SimNode::summary() const
     s << "    non_finite_commands: " << c.non_finite_commands << "\n";
     s << "    lockstep_timeouts: " << barrier_.timeouts(i) << "\n";
     s << "    ignored_commands: " << barrier_.ignored(i) + io_[i]->ignored << "\n";
+    if (params_.mode == SimMode::kRealtime) s << "    missed_periods: " << loop_timing_.missed(i) << "\n";
     s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
     s << "    unflyable_commands: " << c.unflyable_commands << "\n";
     const GroundState& g = sim_.ground(i);

@@ -17,6 +17,7 @@
 
 // Before the Fast DDS headers: included after them, Eigen 3.4 fails on the Vector2d brace
 // initialisation in path/bspline.hpp.
+#include "sim/loop_timing.hpp"
 #include "sim/sim.hpp"
 #include "sim/sim_messages.hpp"
 
@@ -42,7 +43,8 @@ class SimNode {
 
  private:
   struct VehicleIo;
-  void on_command(std::size_t vehicle, const curvetrack_msgs::msg::ControlCommand& msg);
+  // arrival_ns: the sample's DDS reception timestamp (realtime: the loop's latency, LoopTiming).
+  void on_command(std::size_t vehicle, const curvetrack_msgs::msg::ControlCommand& msg, std::int64_t arrival_ns);
   void on_sim_command(std::size_t vehicle, const curvetrack_msgs::msg::SimCommand& msg);
   void on_path(std::size_t vehicle, const curvetrack_msgs::msg::Path& msg);
   void wait_for_peers();
@@ -89,6 +91,7 @@ class SimNode {
   std::deque<Publication> pending_publications_;   // command_mutex_: handed to the main thread
   std::atomic<std::uint64_t> throttled_steps_{0};  // steps whose outputs waited for a reader
   std::atomic<std::uint64_t> unpublished_{0};      // samples given up (realtime, or shutdown)
+  LoopTiming loop_timing_;                         // realtime: latency and missed periods
   double wall_seconds_ = 0.0;
 };
 

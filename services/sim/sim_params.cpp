@@ -58,6 +58,9 @@ config::Schema SimParams::schema()
   s.add_double("realtime_factor", d.realtime_factor, "", "realtime: sim seconds per wall second")
       .greater_than(0.0)
       .max(1000.0);
+  s.add_double("realtime_loop_from", d.realtime_loop_from, "s",
+               "realtime: the summary's realtime_loop (latency, missed periods) counts the steps from this sim time on")
+      .min(0.0);
   s.add_bool("publish_state", d.publish_state, "publish a perfect VehicleState on `state` from truth (no estimator)");
   s.add_bool("wait_for_truth_reader", d.wait_for_truth_reader,
              "lockstep: before the first step also wait for a sim/truth reader (recorders, tests)");
@@ -142,6 +145,7 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.lockstep_timeout = p.get_double("lockstep_timeout");
   r.startup_timeout = p.get_double("startup_timeout");
   r.realtime_factor = p.get_double("realtime_factor");
+  r.realtime_loop_from = p.get_double("realtime_loop_from");
   r.publish_state = p.get_bool("publish_state");
   r.publish_sensors = p.get_bool("publish_sensors");
   r.wait_for_truth_reader = p.get_bool("wait_for_truth_reader");

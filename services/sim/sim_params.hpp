@@ -33,6 +33,7 @@ struct SimParams {
   double lockstep_timeout = 1.0;               // wall seconds per step
   double startup_timeout = 10.0;               // wall seconds to wait for peers (lockstep)
   double realtime_factor = 1.0;
+  double realtime_loop_from = 0.0;  // realtime: sim time the realtime_loop figures start at [s]
   bool publish_state = false;
   bool wait_for_truth_reader = false;         // lockstep start: also wait for a sim/truth reader
   bool publish_sensors = true;

@@ -281,6 +281,11 @@ TEST(VehicleRealtime, ClippedAndRejectedCommandsShowInTheSimsDiagnostics)
   EXPECT_NE(out.find(" rejected_samples:/uav1/sim/command=1"), std::string::npos) << out;
   EXPECT_NE(out.find(" resets=1"), std::string::npos) << out;
   EXPECT_TRUE(std::regex_search(sim.output(), std::regex("clipped_commands: [1-9]"))) << sim.output();
+  // Realtime: the summary measures the loop (steps answered, their latency) and counts missed periods.
+  EXPECT_TRUE(
+      std::regex_search(sim.output(), std::regex(R"(realtime_loop:.*\n  latency_ms: \{samples: [1-9][0-9]*, p50: )")))
+      << sim.output();
+  EXPECT_TRUE(std::regex_search(sim.output(), std::regex(R"(\n  missed_periods: [0-9]+)"))) << sim.output();
 }
 
 TEST(VehicleLockstep, AVehicleThatHitsTheGroundStopsIsReportedAndTheOtherFliesOn)
