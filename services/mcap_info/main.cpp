@@ -1,5 +1,6 @@
-// curvetrack-mcap-info FILE [--verify]: prints what an MCAP recording holds: header, schemas,
-// channels with their QoS metadata and message counts, chunks, time range.
+// curvetrack-mcap-info FILE [--verify] [--gaps]: prints what an MCAP recording holds: header,
+// schemas, channels with their QoS metadata and message counts, chunks, time range; with --gaps,
+// where each topic lost data (mcap/topic_gaps.hpp).
 //
 // A complete file is summarised from its summary section (fast); --verify, or a file without a
 // usable summary, reads it front to back instead, checking every CRC. A truncated or corrupt file
@@ -17,6 +18,7 @@
 #include "core/input_error.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
+#include "mcap/topic_gaps.hpp"
 #include "service/log.hpp"
 
 namespace {
@@ -109,8 +111,25 @@ Contents from_summary(const Summary& s)
   return c;
 }
 
+// Per topic: its gaps, or that it has none.
+void print_gaps(const GapFinder& finder)
+{
+  const GapRule rule;
+  std::cout << "gaps:     intervals longer than " << rule.factor << "x the topic's median and " << rule.min_gap
+            << " s (log time)\n";
+  for (const auto& [topic, g] : finder.result()) {
+    std::cout << "  " << topic << "  ";
+    if (g.messages < 2) {
+      std::cout << g.messages << " message(s): no interval\n";
+      continue;
+    }
+    std::cout << std::setprecision(3) << g.gaps << " gap(s), " << g.gap_time << " s in all; median interval "
+              << g.median_interval << " s, longest " << g.longest << " s from " << time_text(g.longest_start) << "\n";
+  }
+}
+
 // Reads the whole file; on a FormatError, fills what was read and rethrows.
-void scan(StreamReader& reader, Contents& c)
+void scan(StreamReader& reader, Contents& c, GapFinder* gaps = nullptr)
 {
   Message m;
   auto fill = [&] {
@@ -125,6 +144,10 @@ void scan(StreamReader& reader, Contents& c)
       if (c.messages == 0 || m.log_time > c.end) c.end = m.log_time;
       ++c.messages;
       ++c.counts[m.channel_id];
+      if (gaps) {
+        const auto ch = reader.channels().find(m.channel_id);
+        gaps->add(ch == reader.channels().end() ? "?" : ch->second.topic, m.log_time);
+      }
     }
   } catch (const FormatError&) {
     fill();
@@ -135,10 +158,13 @@ void scan(StreamReader& reader, Contents& c)
 
 int usage(int code)
 {
-  (code == 0 ? std::cout : std::cerr) << "usage: curvetrack-mcap-info FILE [--verify]\n"
-                                         "  Prints the channels, schemas, message counts and time range of an MCAP file.\n"
-                                         "  --verify  read every record and check every CRC, even if the file has a summary\n"
-                                         "Exit codes: 0 ok, 2 bad arguments or a truncated/corrupt/unreadable file.\n";
+  (code == 0 ? std::cout : std::cerr)
+      << "usage: curvetrack-mcap-info FILE [--verify] [--gaps]\n"
+         "  Prints the channels, schemas, message counts and time range of an MCAP file.\n"
+         "  --verify  read every record and check every CRC, even if the file has a summary\n"
+         "  --gaps    also list per topic the intervals much longer than its usual one\n"
+         "            (lost data: a cut or lossy link); reads every record\n"
+         "Exit codes: 0 ok, 2 bad arguments or a truncated/corrupt/unreadable file.\n";
   return code;
 }
 
@@ -150,10 +176,13 @@ int main(int argc, char** argv)
   constexpr int kBadInput = service::kExitBadInput;
   std::string file;
   bool verify_all = false;
+  bool gaps = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") return usage(0);
     if (arg == "--verify") verify_all = true;
+    else if (arg == "--gaps")
+      gaps = true;
     else if (!arg.empty() && arg[0] == '-') {
       service::log::error() << "unknown option '" << arg << "'";
       return usage(kBadInput);
@@ -164,7 +193,7 @@ int main(int argc, char** argv)
 
   try {
     std::string summary_problem;
-    if (!verify_all) {
+    if (!verify_all && !gaps) {
       try {
         const Summary s = read_summary(file);
         print(file, s.file_size, from_summary(s), "summary");
@@ -175,8 +204,9 @@ int main(int argc, char** argv)
     }
     StreamReader reader(file);
     Contents c;
+    GapFinder finder;
     try {
-      scan(reader, c);
+      scan(reader, c, gaps ? &finder : nullptr);
     } catch (const FormatError& e) {
       print(file, reader.file_size(), c, "read up to the error");
       service::log::error() << e.what();
@@ -185,7 +215,9 @@ int main(int argc, char** argv)
                                  "`curvetrack-recorder --recover FILE`";
       return kBadInput;
     }
-    print(file, reader.file_size(), c, verify_all ? "verified: every record read and CRC checked" : "read front to back");
+    print(file, reader.file_size(), c,
+          verify_all || gaps ? "verified: every record read and CRC checked" : "read front to back");
+    if (gaps) print_gaps(finder);
     if (!summary_problem.empty()) service::log::warn() << "no usable summary: " << summary_problem;
     return 0;
   } catch (const std::system_error& e) {

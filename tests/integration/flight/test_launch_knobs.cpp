@@ -69,14 +69,16 @@ std::vector<Knobs> documented_knobs()
           out.push_back({file, {a.first.as<std::string>() + ":=" + choice.as<std::string>()}, file + ": choices"});
   }
   // The command lines the texts show (continuation lines joined).
-  const std::regex command(R"(curvetrack-launch\s+(deploy/launch/[A-Za-z0-9_]+\.yaml)((\s+[A-Za-z_][A-Za-z0-9_]*:=\S+)*))");
+  const std::regex command(
+      R"(curvetrack-launch\s+(deploy/launch/[A-Za-z0-9_]+\.yaml)((\s+[A-Za-z_][A-Za-z0-9_]*:=\S+)*))");
   const std::regex override_re(R"([A-Za-z_][A-Za-z0-9_]*:=\S+)");
   for (const std::string& text : texts) {
     std::string joined = std::regex_replace(read(in_repo(text)), std::regex(R"(\\\n\s*(#\s*)?)"), " ");
     for (std::sregex_iterator it(joined.begin(), joined.end(), command), end; it != end; ++it) {
       Knobs k{(*it)[1].str(), {}, text};
       const std::string list = (*it)[2].str();
-      for (std::sregex_iterator o(list.begin(), list.end(), override_re); o != end; ++o) k.overrides.push_back(o->str());
+      for (std::sregex_iterator o(list.begin(), list.end(), override_re); o != end; ++o)
+        k.overrides.push_back(o->str());
       if (!k.overrides.empty()) out.push_back(k);
     }
   }

@@ -22,6 +22,7 @@
 
 #include "dds/message_types.hpp"
 #include "mcap/indexed_reader.hpp"
+#include "mcap/topic_gaps.hpp"
 #include "support/process.hpp"
 
 using curvetrack::test::bin;
@@ -142,6 +143,32 @@ Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
       g.first_state_after = m.log_time;
   });
   return g;
+}
+
+// The gaps of one topic of a recording (mcap/topic_gaps.hpp, what curvetrack-mcap-info --gaps prints).
+curvetrack::mcap::TopicGaps topic_gaps(const std::string& file, const std::string& topic)
+{
+  curvetrack::mcap::IndexedReader reader(file);
+  curvetrack::mcap::GapFinder finder;
+  reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
+    if (c.topic == topic) finder.add(c.topic, m.log_time);
+  });
+  const auto gaps = finder.result();
+  return gaps.count(topic) ? gaps.at(topic) : curvetrack::mcap::TopicGaps{};
+}
+
+// Waits until the ground recorder's latest "[recorder@ground] received N" line says N >= count.
+bool recorder_received_at_least(ChildProcess& flight, std::uint64_t count, std::chrono::seconds timeout)
+{
+  const std::string key = "[recorder@ground] received ";
+  for (auto deadline = std::chrono::steady_clock::now() + timeout; std::chrono::steady_clock::now() < deadline;) {
+    const std::string out = flight.output();
+    const std::size_t at = out.rfind(key);
+    if (at != std::string::npos && std::stoull(out.substr(at + key.size())) >= count) return true;
+    if (!flight.running()) return false;
+    std::this_thread::sleep_for(100ms);
+  }
+  return false;
 }
 
 std::uint64_t wall_now_ns()
@@ -301,7 +328,9 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   // Down once the controller flies the mission (it comes from the ground: cut before, the vehicle
   // gets no command until the link is back) and the ground records, for 10 s of wall time.
   ASSERT_TRUE(flight->wait_for_output("path 1 (", 30s)) << flight->describe();
-  ASSERT_TRUE(flight->wait_for_output("[recorder@ground] received ", 30s)) << flight->describe();
+  // ... and once the ground has recorded a few seconds of the vehicle's streams (its recorder's
+  // "received N" lines; the latched path alone is 1), so that the cut falls inside the recording.
+  ASSERT_TRUE(recorder_received_at_least(*flight, 300, 60s)) << flight->describe();
   ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link down").c_str()), 0) << flight->describe();
   const std::uint64_t down_ns = wall_now_ns();
   std::this_thread::sleep_for(10s);
@@ -322,6 +351,17 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   EXPECT_GE(during.first_state_after, up_ns) << "the ground got vehicle states during the cut";
   const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
   EXPECT_EQ(n("/uav1/mission/path"), 1u);
+  // The cut is visible in the ground recording as a gap of about its length in the vehicle's streams.
+  const curvetrack::mcap::TopicGaps state_gaps = topic_gaps(dir + "/ground.mcap", "/uav1/state");
+  EXPECT_GE(state_gaps.gaps, 1u);
+  EXPECT_GT(state_gaps.longest, 8.0);
+  ChildProcess info({bin("curvetrack-mcap-info"), dir + "/ground.mcap", "--gaps"});
+  ASSERT_EQ(info.wait_for_exit(60s), std::optional<int>(0)) << info.describe();
+  EXPECT_NE(info.output().find("gaps:"), std::string::npos) << info.output();
+  EXPECT_NE(info.output().find("/uav1/state  " + std::to_string(state_gaps.gaps) + " gap(s)"), std::string::npos)
+      << info.output();
+  std::cout << "[ figures ] 10 s cut: the ground recording's /uav1/state has " << state_gaps.gaps
+            << " gap(s), the longest " << state_gaps.longest << " s (curvetrack-mcap-info --gaps)\n";
   std::cout << "[ figures ] 10 s cut: the ground's first vehicle state "
             << static_cast<double>(g.first_state_after - up_ns) * 1e-9
             << " s after the link came back; onboard: " << o.states.size() << " states, the first " << o.first
