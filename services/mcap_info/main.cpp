@@ -1,11 +1,12 @@
 // curvetrack-mcap-info FILE [--verify] [--gaps]: prints what an MCAP recording holds: header,
 // schemas, channels with their QoS metadata and message counts, chunks, time range; with --gaps,
-// where each topic lost data (mcap/topic_gaps.hpp).
+// where each topic lost data (metrics/gaps.hpp).
 //
 // A complete file is summarised from its summary section (fast); --verify, or a file without a
 // usable summary, reads it front to back instead, checking every CRC. A truncated or corrupt file
 // prints what could be read, then the error with its byte offset, and exits with code 2.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -14,11 +15,12 @@
 #include <map>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "core/input_error.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
-#include "mcap/topic_gaps.hpp"
+#include "metrics/gaps.hpp"
 #include "service/log.hpp"
 
 namespace {
@@ -111,25 +113,33 @@ Contents from_summary(const Summary& s)
   return c;
 }
 
+// Receive times [s] per topic (all its channels: a writer back after a link cut may get its own).
+using TopicTimes = std::map<std::string, std::vector<double>>;
+
+// A gap of a recording's topic: an interval of receive time longer than 5x its median and 0.25 s
+// (so one lost sample or jitter is none; a lossy or cut link is).
+const curvetrack::metrics::GapRule kRecordingGap{5.0, 0.25};
+
 // Per topic: its gaps, or that it has none.
-void print_gaps(const GapFinder& finder)
+void print_gaps(const TopicTimes& times)
 {
-  const GapRule rule;
-  std::cout << "gaps:     intervals longer than " << rule.factor << "x the topic's median and " << rule.min_gap
-            << " s (log time)\n";
-  for (const auto& [topic, g] : finder.result()) {
+  std::cout << "gaps:     intervals longer than " << kRecordingGap.factor << "x the topic's median and "
+            << kRecordingGap.min_gap << " s (log time)\n";
+  for (const auto& [topic, t] : times) {
     std::cout << "  " << topic << "  ";
-    if (g.messages < 2) {
-      std::cout << g.messages << " message(s): no interval\n";
+    if (t.size() < 2) {
+      std::cout << t.size() << " message(s): no interval\n";
       continue;
     }
-    std::cout << std::setprecision(3) << g.gaps << " gap(s), " << g.gap_time << " s in all; median interval "
-              << g.median_interval << " s, longest " << g.longest << " s from " << time_text(g.longest_start) << "\n";
+    const curvetrack::metrics::Gaps g = curvetrack::metrics::find_gaps(t, kRecordingGap);
+    std::cout << std::setprecision(3) << g.gaps << " gap(s), " << g.gap_time << " s in all; median interval " << g.step
+              << " s, longest " << g.longest << " s from "
+              << time_text(static_cast<std::uint64_t>(std::llround(g.longest_start * 1e9))) << "\n";
   }
 }
 
 // Reads the whole file; on a FormatError, fills what was read and rethrows.
-void scan(StreamReader& reader, Contents& c, GapFinder* gaps = nullptr)
+void scan(StreamReader& reader, Contents& c, TopicTimes* gaps = nullptr)
 {
   Message m;
   auto fill = [&] {
@@ -146,7 +156,8 @@ void scan(StreamReader& reader, Contents& c, GapFinder* gaps = nullptr)
       ++c.counts[m.channel_id];
       if (gaps) {
         const auto ch = reader.channels().find(m.channel_id);
-        gaps->add(ch == reader.channels().end() ? "?" : ch->second.topic, m.log_time);
+        (*gaps)[ch == reader.channels().end() ? "?" : ch->second.topic].push_back(static_cast<double>(m.log_time) *
+                                                                                  1e-9);
       }
     }
   } catch (const FormatError&) {
@@ -204,9 +215,9 @@ int main(int argc, char** argv)
     }
     StreamReader reader(file);
     Contents c;
-    GapFinder finder;
+    TopicTimes times;
     try {
-      scan(reader, c, gaps ? &finder : nullptr);
+      scan(reader, c, gaps ? &times : nullptr);
     } catch (const FormatError& e) {
       print(file, reader.file_size(), c, "read up to the error");
       service::log::error() << e.what();
@@ -217,7 +228,7 @@ int main(int argc, char** argv)
     }
     print(file, reader.file_size(), c,
           verify_all || gaps ? "verified: every record read and CRC checked" : "read front to back");
-    if (gaps) print_gaps(finder);
+    if (gaps) print_gaps(times);
     if (!summary_problem.empty()) service::log::warn() << "no usable summary: " << summary_problem;
     return 0;
   } catch (const std::system_error& e) {

@@ -90,27 +90,6 @@ bool ends_with(const std::string& text, const std::string& tail)
 
 }  // namespace
 
-TopicGaps find_gaps(const std::vector<double>& t)
-{
-  TopicGaps g;
-  g.samples = t.size();
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > t[i - 1]) dt.push_back(t[i] - t[i - 1]);
-  if (dt.empty()) return g;
-  std::vector<double> sorted = dt;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  g.step = sorted[sorted.size() / 2];
-  for (double d : dt)
-    if (is_gap(g, d)) {
-      ++g.gaps;
-      g.missing += static_cast<std::size_t>(std::llround(d / g.step)) - 1;
-    }
-  return g;
-}
-
-bool is_gap(const TopicGaps& g, double dt) { return g.step > 0.0 && dt > 1.5 * g.step; }
-
 std::string topic_in(const std::string& ns, const std::string& relative)
 {
   return (ns == "/" ? std::string() : ns) + "/" + relative;
@@ -415,9 +394,10 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
     for (const auto& x : v) t.push_back(f(x));
     return t;
   };
-  run.gaps[tracking_topic] = find_gaps(times(run.data.tracking, [](const metrics::TrackingSample& k) { return k.t; }));
-  run.gaps[command_topic] = find_gaps(times(run.commands, [](const CommandPoint& c) { return c.t; }));
-  if (!run.trajectory_t.empty()) run.gaps[truth_topic] = find_gaps(run.trajectory_t);
+  run.gaps[tracking_topic] =
+      metrics::find_gaps(times(run.data.tracking, [](const metrics::TrackingSample& k) { return k.t; }));
+  run.gaps[command_topic] = metrics::find_gaps(times(run.commands, [](const CommandPoint& c) { return c.t; }));
+  if (!run.trajectory_t.empty()) run.gaps[truth_topic] = metrics::find_gaps(run.trajectory_t);
   for (const auto& [topic, g] : run.gaps)
     if (g.gaps > 0)
       run.notes.push_back(topic + ": " + std::to_string(g.gaps) + " gaps, about " + std::to_string(g.missing) + " of " +

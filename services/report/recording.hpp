@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/input_box.hpp"
+#include "metrics/gaps.hpp"
 #include "metrics/run_metrics.hpp"
 
 namespace curvetrack::report {
@@ -48,17 +49,9 @@ struct PolicyPoint {
 };
 
 // Missing samples of a topic that should come once per step: a gap is a stamp difference above
-// 1.5 x the median one (best-effort topics, realtime runs, a recorder that matched late).
-struct TopicGaps {
-  std::size_t samples = 0;
-  std::size_t gaps = 0;
-  std::size_t missing = 0;  // samples the gaps would have held, at the median spacing
-  double step = 0.0;        // the median stamp difference [s]
-};
-
-// TopicGaps of a time series (sorted); and whether the gap ends at sample i (t[i] - t[i-1] is one).
-TopicGaps find_gaps(const std::vector<double>& t);
-bool is_gap(const TopicGaps& g, double dt);
+// 1.5 x the median one (best-effort topics, realtime runs, a recorder that matched late):
+// metrics::find_gaps with its default rule.
+using TopicGaps = metrics::Gaps;
 
 struct RecordedRun {
   std::string file;

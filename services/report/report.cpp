@@ -79,12 +79,12 @@ plot::Series limit(const std::string& label, double x0, double x1, double y)
 plot::Series broken_line(const std::string& label, const std::vector<double>& t, const std::vector<double>& x,
                          const std::vector<double>& y, const std::string& color)
 {
-  const TopicGaps g = find_gaps(t);
+  const TopicGaps g = metrics::find_gaps(t);
   std::vector<double> bx, by;
   bx.reserve(x.size() + g.gaps);
   by.reserve(y.size() + g.gaps);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (i > 0 && is_gap(g, t[i] - t[i - 1])) {
+    if (i > 0 && metrics::is_gap(g, t[i] - t[i - 1])) {
       bx.push_back(NAN);
       by.push_back(NAN);
     }

@@ -30,7 +30,7 @@ endforeach()
 # another measurement).
 curvetrack_add_gtest(test_integration_link_faults
   SOURCES test_link_faults.cpp
-  DEPS curvetrack_mcap curvetrack_dds curvetrack_test_process
+  DEPS curvetrack_mcap curvetrack_metrics curvetrack_dds curvetrack_test_process
   LABELS integration slow
   TIMEOUT 300)
 foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder curvetrack-mcap-info)

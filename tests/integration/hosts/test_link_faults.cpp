@@ -22,7 +22,7 @@
 
 #include "dds/message_types.hpp"
 #include "mcap/indexed_reader.hpp"
-#include "mcap/topic_gaps.hpp"
+#include "metrics/gaps.hpp"
 #include "support/process.hpp"
 
 using curvetrack::test::bin;
@@ -145,16 +145,15 @@ Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
   return g;
 }
 
-// The gaps of one topic of a recording (mcap/topic_gaps.hpp, what curvetrack-mcap-info --gaps prints).
-curvetrack::mcap::TopicGaps topic_gaps(const std::string& file, const std::string& topic)
+// The gaps of one topic's receive times in a recording, by curvetrack-mcap-info --gaps' rule.
+curvetrack::metrics::Gaps topic_gaps(const std::string& file, const std::string& topic)
 {
   curvetrack::mcap::IndexedReader reader(file);
-  curvetrack::mcap::GapFinder finder;
+  std::vector<double> t;
   reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
-    if (c.topic == topic) finder.add(c.topic, m.log_time);
+    if (c.topic == topic) t.push_back(static_cast<double>(m.log_time) * 1e-9);
   });
-  const auto gaps = finder.result();
-  return gaps.count(topic) ? gaps.at(topic) : curvetrack::mcap::TopicGaps{};
+  return curvetrack::metrics::find_gaps(t, curvetrack::metrics::GapRule{5.0, 0.25});
 }
 
 // Waits until the ground recorder's latest "[recorder@ground] received N" line says N >= count.
@@ -352,7 +351,7 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
   EXPECT_EQ(n("/uav1/mission/path"), 1u);
   // The cut is visible in the ground recording as a gap of about its length in the vehicle's streams.
-  const curvetrack::mcap::TopicGaps state_gaps = topic_gaps(dir + "/ground.mcap", "/uav1/state");
+  const curvetrack::metrics::Gaps state_gaps = topic_gaps(dir + "/ground.mcap", "/uav1/state");
   EXPECT_GE(state_gaps.gaps, 1u);
   EXPECT_GT(state_gaps.longest, 8.0);
   ChildProcess info({bin("curvetrack-mcap-info"), dir + "/ground.mcap", "--gaps"});
