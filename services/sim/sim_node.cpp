@@ -628,114 +628,60 @@ void SimNode::flush_writers()
   }
 }
 
+RunFigures SimNode::figures() const
+{
+  RunFigures f;
+  f.wall_seconds = wall_seconds_;
+  f.rejected_paths = rejected_paths_.load();
+  f.throttled_steps = throttled_steps_.load();
+  f.unpublished_samples = unpublished_.load();
+  f.clock_published = clock_pub_->published_count();
+  if (params_.mode == SimMode::kRealtime) {
+    RealtimeLoopFigures r;
+    r.samples = loop_timing_.samples();
+    r.p50_ms = loop_timing_.percentile_ms(50);
+    r.p99_ms = loop_timing_.percentile_ms(99);
+    r.max_ms = loop_timing_.max_ms();
+    r.missed_periods = loop_timing_.missed();
+    f.realtime_loop = r;
+  }
+  for (std::size_t i = 0; i < io_.size(); ++i) {
+    const VehicleIo& io = *io_[i];
+    VehicleRunFigures v;
+    v.lockstep_timeouts = barrier_.timeouts(i);
+    v.ignored_commands = barrier_.ignored(i) + io.ignored;
+    v.missed_periods = loop_timing_.missed(i);
+    // Samples written per topic (a recording of the run must hold as many).
+    v.published = {{"sim/truth", io.truth->published_count()}, {"sim/episode", io.episode_pub->published_count()}};
+    if (io.gnss) {
+      v.published.emplace_back("sensors/gnss", io.gnss->published_count());
+      v.published.emplace_back("sensors/imu", io.imu->published_count());
+      v.published.emplace_back("sensors/airspeed", io.airspeed->published_count());
+    }
+    if (io.state) v.published.emplace_back("state", io.state->published_count());
+    {
+      std::lock_guard<std::mutex> lock(io.tracking_mutex);
+      v.tracking_samples = io.y_e_all.samples();
+      v.y_e_rmse = io.y_e_all.value();
+      if (io.y_e_late) v.y_e_rmse_late = io.y_e_late->value();
+    }
+    f.vehicles.push_back(std::move(v));
+  }
+  return f;
+}
+
 std::string SimNode::summary_lines() const
 {
-  std::ostringstream s;
+  const RunFigures f = figures();
   std::lock_guard<std::mutex> lock(sim_mutex_);
-  auto metres = [](double v) {
-    if (std::isnan(v)) return std::string("n/a");
-    std::ostringstream m;
-    m << std::fixed << std::setprecision(2) << v << " m";
-    return m.str();
-  };
-  for (std::size_t i = 0; i < io_.size(); ++i) {
-    const VehicleCounters& c = sim_.counters(i);
-    const GroundState& g = sim_.ground(i);
-    const VehicleIo& io = *io_[i];
-    s << "curvetrack-sim: summary: " << sim_.vehicle_name(i) << ": " << c.steps << " steps (" << std::fixed
-      << std::setprecision(1) << static_cast<double>(sim_.time_ns()) * 1e-9 << " s)" << std::defaultfloat
-      << ", y_e RMSE ";
-    {
-      std::lock_guard<std::mutex> tracking_lock(io.tracking_mutex);
-      if (io.y_e_all.samples() == 0)
-        s << "n/a (no control/tracking received)";
-      else
-        s << metres(io.y_e_all.value()) << " (" << metres(io.y_e_late ? io.y_e_late->value() : std::nan(""))
-          << " after 20 s)";
-    }
-    s << ", min z " << metres(g.min_z) << ", " << c.clipped_commands << " commands outside the box";
-    if (c.unflyable_commands > 0) s << ", " << c.unflyable_commands << " outside what the airframe holds";
-    if (g.crashed)
-      s << ", CRASHED at t = " << std::fixed << std::setprecision(2) << g.crash_time << " s" << std::defaultfloat;
-    else if (c.crashes > 0)
-      s << ", crashed " << c.crashes << " times (reset since)";
-    else
-      s << ", not crashed";
-    s << "\n";
-  }
-  return s.str();
+  return sim::summary_lines(sim_, f);
 }
 
 std::string SimNode::summary() const
 {
-  std::ostringstream s;
+  const RunFigures f = figures();
   std::lock_guard<std::mutex> lock(sim_mutex_);
-  const double sim_time = static_cast<double>(sim_.time_ns()) * 1e-9;
-  s << "# curvetrack-sim run summary\n";
-  s << "mode: " << to_string(params_.mode) << "\n";
-  s << "model: " << to_string(params_.model) << "\n";
-  s << "seed: " << params_.seed << "\n";
-  s << "steps: " << sim_.step_index() << "\n";
-  s << "sim_time: " << sim_time << "\n";
-  s << "wall_time: " << wall_seconds_ << "\n";
-  s << "steps_per_second: " << (wall_seconds_ > 0 ? static_cast<double>(sim_.step_index()) / wall_seconds_ : 0.0) << "\n";
-  s << "rejected_paths: " << rejected_paths_.load() << "\n";
-  s << "throttled_steps: " << throttled_steps_.load()
-    << "  # steps whose outputs waited for a reader's acknowledgments\n";
-  s << "unpublished_samples: " << unpublished_.load() << "\n";
-  s << "clock_published: " << clock_pub_->published_count() << "\n";
-  if (params_.mode == SimMode::kRealtime) {
-    s << "realtime_loop:  # a step's outputs written -> the first command answering it arrives here [ms], from t = "
-      << params_.realtime_loop_from << " s\n";
-    s << "  latency_ms: {samples: " << loop_timing_.samples() << ", p50: " << loop_timing_.percentile_ms(50)
-      << ", p99: " << loop_timing_.percentile_ms(99) << ", max: " << loop_timing_.max_ms() << "}\n";
-    s << "  missed_periods: " << loop_timing_.missed() << "  # steps flown with an older command of the episode\n";
-  }
-  s << "vehicles:\n";
-  for (std::size_t i = 0; i < io_.size(); ++i) {
-    const VehicleCounters& c = sim_.counters(i);
-    s << "  \"" << sim_.vehicle_name(i) << "\":\n";
-    s << "    steps: " << c.steps << "\n";
-    s << "    resets: " << c.resets << "\n";
-    s << "    episode: " << sim_.episode(i) << "\n";
-    s << "    clipped_commands: " << c.clipped_commands << "\n";
-    s << "    non_finite_commands: " << c.non_finite_commands << "\n";
-    s << "    lockstep_timeouts: " << barrier_.timeouts(i) << "\n";
-    s << "    ignored_commands: " << barrier_.ignored(i) + io_[i]->ignored << "\n";
-    if (params_.mode == SimMode::kRealtime) s << "    missed_periods: " << loop_timing_.missed(i) << "\n";
-    s << "    rejected_sim_commands: " << c.rejected_sim_commands << "\n";
-    s << "    unflyable_commands: " << c.unflyable_commands << "\n";
-    const GroundState& g = sim_.ground(i);
-    s << "    crashes: " << c.crashes << "\n";
-    s << "    crashed: " << (g.crashed ? "true" : "false") << "\n";
-    if (c.crashes > 0)
-      s << "    crash: {t: " << g.crash_time << ", x: " << g.crash_x << ", y: " << g.crash_y << ", z: " << g.crash_z
-        << "}\n";
-    s << "    min_z: " << g.min_z << "\n";
-    s << "    altitude_command: " << sim_.altitude_command() << "\n";
-    // Samples written per topic (a recording of the run must hold as many).
-    const VehicleIo& io = *io_[i];
-    s << "    published: {sim/truth: " << io.truth->published_count()
-      << ", sim/episode: " << io.episode_pub->published_count();
-    if (io.gnss)
-      s << ", sensors/gnss: " << io.gnss->published_count() << ", sensors/imu: " << io.imu->published_count()
-        << ", sensors/airspeed: " << io.airspeed->published_count();
-    if (io.state) s << ", state: " << io.state->published_count();
-    s << "}\n";
-    {
-      std::lock_guard<std::mutex> lock(io.tracking_mutex);
-      s << "    tracking: {samples: " << io.y_e_all.samples() << ", y_e_rmse: " << io.y_e_all.value()
-        << ", y_e_rmse_after_20s: " << (io.y_e_late ? io.y_e_late->value() : std::nan("")) << "}\n";
-    }
-    // The final truth to the last bit: two lockstep runs with the same inputs must agree here.
-    const aircraft::TruthState t = sim_.truth(i);
-    s << std::setprecision(17) << "    final: {x: " << t.x << ", y: " << t.y << ", psi: " << t.psi << ", airspeed: " << t.airspeed
-      << "}\n"
-      << std::setprecision(6);
-  }
-  s << "rejections:" << (sim_.rejections().empty() ? " {}\n" : "\n");
-  for (const auto& [why, n] : sim_.rejections()) s << "  \"" << why << "\": " << n << "\n";
-  return s.str();
+  return run_summary(params_, sim_, f);
 }
 
 }  // namespace curvetrack::sim

@@ -26,6 +26,7 @@
 #include "dds/node.hpp"
 #include "service/diagnostics.hpp"
 #include "sim/lockstep_barrier.hpp"
+#include "sim/run_summary.hpp"
 
 namespace curvetrack::sim {
 
@@ -74,6 +75,7 @@ class SimNode {
   void log_crash(const VehicleOutputs& o);
   void flush_writers();  // waits (bounded) until reliable readers acknowledged every sample
   void update_diagnostics();
+  RunFigures figures() const;  // for the summary (takes the tracking mutexes, not sim_mutex_)
 
   dds::Node& node_;
   SimParams params_;
