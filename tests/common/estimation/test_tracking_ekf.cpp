@@ -238,9 +238,15 @@ TEST(TrackingEkf, DropoutGrowsCovarianceAndDegrades)
   for (int i = 501; i <= 1000; ++i) {  // 5 s of IMU and airspeed only
     ekf.process(imu_at(i * 0.01));
     if (i % 5 == 0) ekf.process(airspeed_at(i * 0.01));
+    if (i == 590) {  // 0.9 s into the dropout, inside the timeout (asked then: 5.9 s leaves the history by 10 s)
+      const auto early = ekf.estimate_at(5.9);
+      ASSERT_TRUE(early.has_value());
+      EXPECT_EQ(early->status, EstimateStatus::kOk);
+    }
   }
-  EXPECT_EQ(ekf.estimate_at(5.9)->status, EstimateStatus::kOk);
+  EXPECT_FALSE(ekf.estimate_at(5.9).has_value());  // older than the history now
   const auto during = ekf.estimate_at(10.0);
+  ASSERT_TRUE(during.has_value());
   EXPECT_EQ(during->status, EstimateStatus::kDegraded);
   EXPECT_GT(during->P(kX, kX), 5.0 * var_before);
   EXPECT_NEAR(during->x(kX), 200.0, 3.0 * std::sqrt(during->P(kX, kX)));
