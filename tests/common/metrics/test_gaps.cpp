@@ -45,7 +45,7 @@ TEST(Gaps, JitterALatchedTopicAndASlowPeriodAreNoGapsAndOrderDoesNotMatter)
 TEST(Gaps, TheRuleSetsWhatCounts)
 {
   const std::vector<double> one_lost{0.0, 0.02, 0.04, 0.08, 0.10, 0.12};  // a 40 ms interval
-  const auto strict = find_gaps(one_lost);                                 // 1.5 x the median
+  const auto strict = find_gaps(one_lost);                                // 1.5 x the median
   EXPECT_EQ(strict.gaps, 1u);
   EXPECT_EQ(strict.missing, 1u);
   EXPECT_TRUE(curvetrack::metrics::is_gap(strict, 0.04));
