@@ -72,7 +72,7 @@ supp=$root/deploy/sanitizers
 # ASan can only turn that check off, not suppress it per library (docs/testing.md).
 export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:new_delete_type_mismatch=0"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
+export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:second_deadlock_stack=1:print_suppressions=0"
 code=0
 ctest --output-on-failure -j"${CURVETRACK_TEST_JOBS:-2}" --timeout 300 "${labels[@]}" "$@" || code=$?

@@ -199,17 +199,15 @@ WriterEndpoint::~WriterEndpoint()
 
 class ReaderEndpoint::Listener : public detail::StatusReaderListener {
  public:
-  Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data,
-           std::atomic<fdds::DataReader*>& reader)
-      : StatusReaderListener(std::move(status), std::move(topic)), on_data_(std::move(on_data)), reader_(reader)
+  Listener(std::shared_ptr<EndpointStatus> status, std::string topic, std::function<void()> on_data)
+      : StatusReaderListener(std::move(status), std::move(topic)), on_data_(std::move(on_data))
   {
   }
 
-  void on_data_available(fdds::DataReader* reader) override
+  void on_data_available(fdds::DataReader* /*reader*/) override
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!alive_ || !on_data_) return;
-    reader_.store(reader);  // may come before create_datareader() has returned it
     try {
       on_data_();  // guards each sample itself (Subscription<Msg>::drain); this is the last net
     } catch (...) {
@@ -227,7 +225,6 @@ class ReaderEndpoint::Listener : public detail::StatusReaderListener {
 
  private:
   std::function<void()> on_data_;
-  std::atomic<fdds::DataReader*>& reader_;
   std::mutex mutex_;
   bool alive_ = true;
 };
@@ -237,7 +234,7 @@ ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic
     : EndpointBase(std::move(topic_name), qos), node_(std::move(node))
 {
   const bool has_callback = static_cast<bool>(on_data);
-  listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data), reader_);
+  listener_ = std::make_unique<Listener>(status_, topic_name_, std::move(on_data));
   fdds::Topic* topic = node_->topic(topic_name_, type);
   fdds::StatusMask mask = fdds::StatusMask::subscription_matched() << fdds::StatusMask::requested_incompatible_qos();
   if (has_callback) mask << fdds::StatusMask::data_available();
@@ -246,6 +243,14 @@ ReaderEndpoint::ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic
     throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")" +
                              node_->refusal_hint());
 }
+
+void ReaderEndpoint::enable()
+{
+  if (reader_.load()->enable() != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("cannot enable the DDS reader on " + topic_name_ + node_->refusal_hint());
+}
+
+void ReaderEndpoint::stop_callbacks() noexcept { listener_->stop(); }
 
 ReaderEndpoint::~ReaderEndpoint()
 {

@@ -129,10 +129,17 @@ class ReaderEndpoint : public EndpointBase {
   uint64_t rejected_count() const { return rejected_.load(); }
 
  protected:
-  // Creates the DDS reader. on_data (may be empty) runs on the middleware's listener thread
-  // whenever samples arrive; it is never called after this endpoint's destructor started.
+  // Creates the DDS reader, disabled: nothing is received until enable(). on_data (may be empty)
+  // runs on the middleware's listener thread whenever samples arrive; it is never called after
+  // this endpoint's destructor started.
   ReaderEndpoint(std::shared_ptr<NodeCore> node, std::string topic_name, const TypeInfo& type, QosPreset qos,
                  std::function<void()> on_data);
+  // Starts the reader. Call once, at the end of the most derived constructor, so that on_data
+  // finds the whole object built. Throws if Fast DDS refuses.
+  void enable();
+  // After this returns, on_data is never called again. The most derived destructor calls it
+  // first, for the same reason enable() comes last.
+  void stop_callbacks() noexcept;
   // Takes one valid sample into data (of the reader's type). False if none is waiting.
   bool take_untyped(void* data, MessageInfo* info);
   // Blocks until a sample is waiting or the timeout passes.
@@ -149,8 +156,7 @@ class ReaderEndpoint : public EndpointBase {
   class Listener;
   std::shared_ptr<NodeCore> node_;
   std::unique_ptr<Listener> listener_;
-  // Atomic, and also set by the listener: Fast DDS can call it (from another thread) before
-  // create_datareader() has returned the reader, and the callback takes from that reader.
+  // Atomic: taken from on the listener thread and on the owner's (take style).
   std::atomic<eprosima::fastdds::dds::DataReader*> reader_{nullptr};
   std::atomic<uint64_t> received_{0};
   std::atomic<uint64_t> rejected_{0};

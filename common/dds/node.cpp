@@ -43,7 +43,11 @@ NodeCore::NodeCore(int domain_id, const fdds::DomainParticipantQos& qos)
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos);
   if (!participant_) throw std::runtime_error("Fast DDS could not create a participant on domain " + std::to_string(domain_id));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  // Readers start disabled: each endpoint enables its reader once the object its listener calls
+  // into is complete (a latched sample arrives at once, on another thread).
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  subscriber_qos.entity_factory().autoenable_created_entities = false;
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (!publisher_ || !subscriber_) throw std::runtime_error("Fast DDS could not create a publisher/subscriber");
 }
 

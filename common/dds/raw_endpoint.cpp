@@ -216,6 +216,11 @@ RawSubscription::RawSubscription(Node& node, const std::string& topic, const std
                                 << fdds::StatusMask::sample_rejected();
   reader_ = node_->subscriber()->create_datareader(t, raw_reader_qos(qos_), listener_.get(), mask);
   if (!reader_) throw std::runtime_error("cannot create a DDS reader on " + topic_name_ + " (" + qos_.describe() + ")");
+  // The node's readers start disabled (dds/endpoint.hpp); this one is complete.
+  if (reader_->enable() != ReturnCode_t::RETCODE_OK) {
+    node_->subscriber()->delete_datareader(reader_);
+    throw std::runtime_error("cannot enable the DDS reader on " + topic_name_);
+  }
 }
 
 RawSubscription::~RawSubscription()

@@ -23,6 +23,10 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
  public:
   using Callback = std::function<void(const Msg&, const MessageInfo&)>;
 
+  ~Subscription() override { stop_callbacks(); }  // before drain() would run on a ReaderEndpoint
+  Subscription(const Subscription&) = delete;
+  Subscription& operator=(const Subscription&) = delete;
+
   // Take style (also usable alongside a callback, which then races for samples: don't).
   // Thread-safe. False if no sample is waiting. Samples that break a rule are dropped and
   // counted, as in callback style.
@@ -43,6 +47,7 @@ class Subscription : private detail::CallbackHolder<Msg>, public ReaderEndpoint 
         ReaderEndpoint(std::move(core), std::move(topic), type_info<Msg>(), qos,
                        this->callback ? std::function<void()>([this] { drain(); }) : std::function<void()>{})
   {
+    enable();  // now that drain() has a complete Subscription to run on
   }
 
   // A sample that breaks a rule of dds/sample_rules.hpp (a future stamp included) is dropped and
