@@ -14,6 +14,12 @@ struct GapRule {
   double min_gap = 0.0;  // ... and than this [s] (so jitter on a fast topic is no gap)
 };
 
+// The rule for a recording's receive (log) times, where discovery, scheduling and a link's
+// queueing jitter the intervals: a gap is five median intervals and at least 0.25 s, so a lost
+// sample or two on a 50 Hz topic is none, and a cut link's silence is one
+// (curvetrack-mcap-info --gaps, and the link-fault tests that read its figures).
+inline constexpr GapRule kRecordingGapRule{5.0, 0.25};
+
 struct Gaps {
   std::size_t samples = 0;
   std::size_t gaps = 0;

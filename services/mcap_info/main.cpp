@@ -116,22 +116,19 @@ Contents from_summary(const Summary& s)
 // Receive times [s] per topic (all its channels: a writer back after a link cut may get its own).
 using TopicTimes = std::map<std::string, std::vector<double>>;
 
-// A gap of a recording's topic: an interval of receive time longer than 5x its median and 0.25 s
-// (so one lost sample or jitter is none; a lossy or cut link is).
-const curvetrack::metrics::GapRule kRecordingGap{5.0, 0.25};
-
-// Per topic: its gaps, or that it has none.
+// Per topic: its gaps by the recording rule (metrics::kRecordingGapRule), or that it has none.
 void print_gaps(const TopicTimes& times)
 {
-  std::cout << "gaps:     intervals longer than " << kRecordingGap.factor << "x the topic's median and "
-            << kRecordingGap.min_gap << " s (log time)\n";
+  using curvetrack::metrics::kRecordingGapRule;
+  std::cout << "gaps:     intervals longer than " << kRecordingGapRule.factor << "x the topic's median and "
+            << kRecordingGapRule.min_gap << " s (log time)\n";
   for (const auto& [topic, t] : times) {
     std::cout << "  " << topic << "  ";
     if (t.size() < 2) {
       std::cout << t.size() << " message(s): no interval\n";
       continue;
     }
-    const curvetrack::metrics::Gaps g = curvetrack::metrics::find_gaps(t, kRecordingGap);
+    const curvetrack::metrics::Gaps g = curvetrack::metrics::find_gaps(t, kRecordingGapRule);
     std::cout << std::setprecision(3) << g.gaps << " gap(s), " << g.gap_time << " s in all; median interval " << g.step
               << " s, longest " << g.longest << " s from "
               << time_text(static_cast<std::uint64_t>(std::llround(g.longest_start * 1e9))) << "\n";

@@ -14,6 +14,7 @@
 // {"error": "..."} and exits with 1. Usage: node mcap_check.mjs FILE.mcap
 import { open } from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
+import { FileReadable } from "./file_readable.mjs";
 
 const CRC_TABLE = (() => {
   const t = new Uint32Array(256);
@@ -30,24 +31,6 @@ function crcUpdate(state, bytes) {
   let c = state;
   for (let i = 0; i < bytes.length; i++) c = CRC_TABLE[(c ^ bytes[i]) & 0xff] ^ (c >>> 8);
   return c >>> 0;
-}
-
-// A random-access view of a file for McapIndexedReader.
-class FileReadable {
-  constructor(handle, size) {
-    this.handle = handle;
-    this.fileSize = size;
-  }
-  async size() {
-    return BigInt(this.fileSize);
-  }
-  async read(offset, length) {
-    const n = Number(length);
-    const buffer = new Uint8Array(n);
-    const { bytesRead } = await this.handle.read(buffer, 0, n, Number(offset));
-    if (bytesRead !== n) throw new Error(`short read: ${bytesRead} of ${n} bytes at offset ${offset}`);
-    return buffer;
-  }
 }
 
 const byKey = (a, b) => (a < b ? -1 : a > b ? 1 : 0);

@@ -19,23 +19,7 @@ import { parse as parseMsg } from "@foxglove/rosmsg";
 import { MessageReader as Ros2Reader } from "@foxglove/rosmsg2-serialization";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader as IdlReader } from "@foxglove/omgidl-serialization";
-
-class FileReadable {
-  constructor(handle, size) {
-    this.handle = handle;
-    this.fileSize = size;
-  }
-  async size() {
-    return BigInt(this.fileSize);
-  }
-  async read(offset, length) {
-    const n = Number(length);
-    const buffer = new Uint8Array(n);
-    const { bytesRead } = await this.handle.read(buffer, 0, n, Number(offset));
-    if (bytesRead !== n) throw new Error(`short read: ${bytesRead} of ${n} bytes at offset ${offset}`);
-    return buffer;
-  }
-}
+import { FileReadable } from "./file_readable.mjs";
 
 // A decoder for one schema: (payload) -> {value, trailing}.
 function decoderFor(schema) {

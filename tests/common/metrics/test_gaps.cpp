@@ -8,13 +8,14 @@
 
 using curvetrack::metrics::find_gaps;
 using curvetrack::metrics::GapRule;
+using curvetrack::metrics::kRecordingGapRule;
 
 TEST(Gaps, ACutIsOneGapOfItsLengthWithTheSamplesItHeld)
 {
   std::vector<double> t;
   for (int k = 0; k < 1500; ++k)  // 50 Hz for 30 s, nothing from 10 s to 20 s
     if (k < 500 || k >= 1000) t.push_back(0.02 * k);
-  const auto g = find_gaps(t, GapRule{5.0, 0.25});
+  const auto g = find_gaps(t, kRecordingGapRule);
   EXPECT_EQ(g.samples, 1000u);
   EXPECT_NEAR(g.step, 0.02, 1e-9);
   EXPECT_EQ(g.gaps, 1u);
@@ -49,6 +50,6 @@ TEST(Gaps, TheRuleSetsWhatCounts)
   EXPECT_EQ(strict.gaps, 1u);
   EXPECT_EQ(strict.missing, 1u);
   EXPECT_TRUE(curvetrack::metrics::is_gap(strict, 0.04));
-  EXPECT_EQ(find_gaps(one_lost, GapRule{5.0, 0.25}).gaps, 0u);
+  EXPECT_EQ(find_gaps(one_lost, kRecordingGapRule).gaps, 0u);
   EXPECT_EQ(find_gaps(one_lost, GapRule{1.5, 0.05}).gaps, 0u);  // not above the floor
 }

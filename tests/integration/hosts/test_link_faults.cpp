@@ -153,7 +153,7 @@ curvetrack::metrics::Gaps topic_gaps(const std::string& file, const std::string&
   reader.for_each_message([&](const curvetrack::mcap::Message& m, const curvetrack::mcap::Channel& c) {
     if (c.topic == topic) t.push_back(static_cast<double>(m.log_time) * 1e-9);
   });
-  return curvetrack::metrics::find_gaps(t, curvetrack::metrics::GapRule{5.0, 0.25});
+  return curvetrack::metrics::find_gaps(t, curvetrack::metrics::kRecordingGapRule);
 }
 
 // Waits until the ground recorder's latest "[recorder@ground] received N" line says N >= count.
