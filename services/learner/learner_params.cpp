@@ -8,61 +8,76 @@ namespace curvetrack::learner {
 
 config::Schema LearnerParams::schema()
 {
+  // Every default is the struct's (learner_params.hpp), so the two cannot drift apart.
+  const LearnerParams d;
   config::Schema s("learner", "Ground-station IRL policy iteration: samples in, one shared policy out.");
-  s.add_string_list("vehicles", {"/uav1"}, "vehicle namespaces to learn from (one shared policy)").min_size(1);
-  s.add_string("basis", "trig9", "critic basis (control::make_basis)");
-  s.add_double_list("basis_params", {50.0}, "1", "basis parameters (trig9: [L m])");
-  s.add_string("initial_policy_file", "", "initial policy YAML; empty = LQR initial policy; relative to the params file");
-  s.add_string("rule", "least_squares", "policy evaluation rule").one_of({"least_squares", "gradient"});
-  s.add_double("alpha", 0.1, "1", "gradient rule (44): learning rate").greater_than(0.0);
-  s.add_int("passes", 1, "1", "gradient rule: applications of (44) per batch").range(1, 1000);
-  s.add_double("max_condition", 1e6, "1", "least squares: refuse a batch above this condition number").greater_than(1.0);
-  s.add_double("min_samples_per_weight", 2.0, "1", "least squares: refuse a batch with fewer samples per weight").min(1.0);
-  s.add_double("ridge", 0.0, "1", "least squares: Tikhonov pull towards the previous weights").min(0.0);
+  s.add_string_list("vehicles", d.vehicles, "vehicle namespaces to learn from (one shared policy)").min_size(1);
+  s.add_string("basis", d.basis, "critic basis (control::make_basis)");
+  s.add_double_list("basis_params", d.basis_params, "1", "basis parameters (trig9: [L m])");
+  s.add_string("initial_policy_file", d.initial_policy_file,
+               "initial policy YAML; empty = LQR initial policy; relative to the params file");
+  s.add_string("rule", learning::to_string(d.rule), "policy evaluation rule").one_of({"least_squares", "gradient"});
+  s.add_double("alpha", d.gradient.alpha, "1", "gradient rule (44): learning rate").greater_than(0.0);
+  s.add_int("passes", d.gradient.passes, "1", "gradient rule: applications of (44) per batch").range(1, 1000);
+  s.add_double("max_condition", d.least_squares.max_condition, "1",
+               "least squares: refuse a batch above this condition number")
+      .greater_than(1.0);
+  s.add_double("min_samples_per_weight", d.least_squares.min_samples_per_weight, "1",
+               "least squares: refuse a batch with fewer samples per weight")
+      .min(1.0);
+  s.add_double("ridge", d.least_squares.ridge, "1", "least squares: Tikhonov pull towards the previous weights")
+      .min(0.0);
   s.add_double(
-       "rho_scale", 0.0, "1",
+       "rho_scale", d.least_squares.rho_scale, "1",
        "least squares: > 0 weighs each residual 1 / (1 + |rho| / rho_scale) (near field not swamped by transients)")
       .min(0.0);
-  s.add_int("batch_size", 200, "1", "samples N per policy evaluation").range(1, 1000000);
-  s.add_int("max_iterations", 30, "1", "policy iterations before stopping").range(1, 100000);
-  s.add_double("tolerance", 1e-3, "1", "converged when ||W(k+1) - W(k)|| < tolerance").greater_than(0.0);
-  s.add_bool("relative_tolerance", false, "converged on ||dW|| / ||W(k+1)|| < tolerance (scale-free)");
-  s.add_bool("fixed_starts", false, "training: every policy version flies the same sequence of starts (common random numbers)");
-  s.add_int("max_refused", 3, "1", "consecutive refused batches before giving up").range(1, 1000);
-  s.add_double_list("q_diag", {1.0, 1.0, 1.0}, "1", "state cost Q diagonal").size(3).min(0.0);
-  s.add_double_list("r_diag", {1.0, 1.0}, "1", "input cost R diagonal").size(2).greater_than(0.0);
-  s.add_string("output_policy", "", "final policy YAML; relative to the params file; empty = not written");
-  s.add_string("checkpoint_file", "", "checkpoint written atomically every iteration; empty = none");
-  s.add_bool("resume", true, "start from checkpoint_file when it exists");
-  s.add_bool("training", false, "orchestrate episodes: sim/command resets with random initial errors");
-  s.add_double("episode_duration", 20.0, "s", "training: episode length in sim time").greater_than(0.0);
-  s.add_double("cut_radius", 300.0, "m", "episode ends (and samples are cut) beyond |x_e| or |y_e|").greater_than(0.0);
-  s.add_double("starts.x_e", 50.0, "m", "training: initial |x_e| <= this").min(0.0);
-  s.add_double("starts.y_e", 50.0, "m", "training: initial |y_e| <= this").min(0.0);
-  s.add_double("starts.psi_e", 3.141592653589793, "rad", "training: initial |psi_e| <= this").range(0.0, 3.141592653589793);
-  s.add_int("seed", 1, "1", "training: seed of the initial errors").min(0);
-  s.add_double("reset_retry", 2.0, "s", "training: resend a reset not acknowledged within this wall time").greater_than(0.0);
-  s.add_bool("exit_when_done", true, "exit once converged or at max_iterations (ends an experiment phase)");
-  const ProbeSettings probe;
-  s.add_int("probe.episodes", probe.episodes, "1",
-            "training: episodes flown with the initial policy before learning, to report the fraction that converge (0 = none)")
+  s.add_int("batch_size", d.batch_size, "1", "samples N per policy evaluation").range(1, 1000000);
+  s.add_int("max_iterations", d.max_iterations, "1", "policy iterations before stopping").range(1, 100000);
+  s.add_double("tolerance", d.tolerance, "1", "converged when ||W(k+1) - W(k)|| < tolerance").greater_than(0.0);
+  s.add_bool("relative_tolerance", d.relative_tolerance, "converged on ||dW|| / ||W(k+1)|| < tolerance (scale-free)");
+  s.add_bool("fixed_starts", d.fixed_starts,
+             "training: every policy version flies the same sequence of starts (common random numbers)");
+  s.add_int("max_refused", d.max_refused, "1", "consecutive refused batches before giving up").range(1, 1000);
+  s.add_double_list("q_diag", d.q_diag, "1", "state cost Q diagonal").size(3).min(0.0);
+  s.add_double_list("r_diag", d.r_diag, "1", "input cost R diagonal").size(2).greater_than(0.0);
+  s.add_string("output_policy", d.output_policy, "final policy YAML; relative to the params file; empty = not written");
+  s.add_string("checkpoint_file", d.checkpoint_file, "checkpoint written atomically every iteration; empty = none");
+  s.add_bool("resume", d.resume, "start from checkpoint_file when it exists");
+  s.add_bool("training", d.training, "orchestrate episodes: sim/command resets with random initial errors");
+  s.add_double("episode_duration", d.episode_duration, "s", "training: episode length in sim time").greater_than(0.0);
+  s.add_double("cut_radius", d.cut_radius, "m", "episode ends (and samples are cut) beyond |x_e| or |y_e|")
+      .greater_than(0.0);
+  s.add_double("starts.x_e", d.starts.x_e, "m", "training: initial |x_e| <= this").min(0.0);
+  s.add_double("starts.y_e", d.starts.y_e, "m", "training: initial |y_e| <= this").min(0.0);
+  s.add_double("starts.psi_e", d.starts.psi_e, "rad", "training: initial |psi_e| <= this")
+      .range(0.0, 3.141592653589793);
+  s.add_int("seed", static_cast<std::int64_t>(d.seed), "1", "training: seed of the initial errors").min(0);
+  s.add_double("reset_retry", d.reset_retry, "s", "training: resend a reset not acknowledged within this wall time")
+      .greater_than(0.0);
+  s.add_bool("exit_when_done", d.exit_when_done, "exit once converged or at max_iterations (ends an experiment phase)");
+  s.add_int("probe.episodes", d.probe.episodes, "1",
+            "training: episodes flown with the initial policy before learning, to report the fraction that converge (0 "
+            "= none)")
       .range(0, 100000);
-  s.add_double("probe.duration", probe.duration, "s", "training: sim time of one probe episode").greater_than(0.0);
-  s.add_double("probe.y_tolerance", probe.y_tolerance, "m", "probe: converged when |y_e| stays below this ...").greater_than(0.0);
-  s.add_double("probe.hold", probe.hold, "s", "... for the last probe.hold seconds of the episode (< probe.duration)").greater_than(0.0);
-  s.add_string("improvement", "plain",
+  s.add_double("probe.duration", d.probe.duration, "s", "training: sim time of one probe episode").greater_than(0.0);
+  s.add_double("probe.y_tolerance", d.probe.y_tolerance, "m", "probe: converged when |y_e| stays below this ...")
+      .greater_than(0.0);
+  s.add_double("probe.hold", d.probe.hold, "s", "... for the last probe.hold seconds of the episode (< probe.duration)")
+      .greater_than(0.0);
+  s.add_string("improvement", d.safeguarded ? "safeguarded" : "plain",
                "plain: the fitted critic's policy is the next version; safeguarded: a candidate kept only if its batch "
                "costs less and tracks no worse")
       .one_of({"plain", "safeguarded"});
-  const learning::SafeguardParams g;
-  s.add_double("safeguard.initial_step", g.initial_step, "1", "safeguarded: first candidate's step towards the fit")
+  s.add_double("safeguard.initial_step", d.safeguard.initial_step, "1",
+               "safeguarded: first candidate's step towards the fit")
       .range(1e-6, 1.0);
-  s.add_double("safeguard.min_step", g.min_step, "1", "safeguarded: below this step the incumbent is final")
+  s.add_double("safeguard.min_step", d.safeguard.min_step, "1", "safeguarded: below this step the incumbent is final")
       .range(1e-6, 1.0);
-  s.add_double("safeguard.tracking_tolerance", g.tracking_tolerance, "1",
+  s.add_double("safeguard.tracking_tolerance", d.safeguard.tracking_tolerance, "1",
                "safeguarded: relative slack on the tracking-region cost rate")
       .range(0.0, 10.0);
-  s.add_double_list("safeguard.tracking_region", {g.region.x_e, g.region.y_e, g.region.psi_e}, "m, m, rad",
+  s.add_double_list("safeguard.tracking_region",
+                    {d.safeguard.region.x_e, d.safeguard.region.y_e, d.safeguard.region.psi_e}, "m, m, rad",
                     "safeguarded: |x_e|, |y_e|, |psi_e| of the path-following samples")
       .size(3)
       .greater_than(0.0);

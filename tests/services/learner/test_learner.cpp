@@ -299,6 +299,57 @@ TEST(AdmissibilityProbe, SettingsAreValidated)
   EXPECT_NO_THROW(learner::AdmissibilityProbe(bad([](auto& p) { p.episodes = 0; })));
 }
 
+// The schema takes its defaults from the struct, and from() must read each key back into its own
+// field: a parameter set with nothing set gives the struct's defaults, field for field.
+TEST(LearnerParams, AnEmptyParameterSetGivesTheStructsDefaults)
+{
+  const learner::LearnerParams d;
+  const learner::LearnerParams l = learner::LearnerParams::from(config::ParameterSet(learner::LearnerParams::schema()));
+  EXPECT_EQ(l.vehicles, d.vehicles);
+  EXPECT_EQ(l.basis, d.basis);
+  EXPECT_EQ(l.basis_params, d.basis_params);
+  EXPECT_EQ(l.initial_policy_file, d.initial_policy_file);
+  EXPECT_EQ(l.rule, d.rule);
+  EXPECT_EQ(l.gradient.alpha, d.gradient.alpha);
+  EXPECT_EQ(l.gradient.passes, d.gradient.passes);
+  EXPECT_EQ(l.least_squares.max_condition, d.least_squares.max_condition);
+  EXPECT_EQ(l.least_squares.min_samples_per_weight, d.least_squares.min_samples_per_weight);
+  EXPECT_EQ(l.least_squares.ridge, d.least_squares.ridge);
+  EXPECT_EQ(l.least_squares.rho_scale, d.least_squares.rho_scale);
+  EXPECT_EQ(l.batch_size, d.batch_size);
+  EXPECT_EQ(l.max_iterations, d.max_iterations);
+  EXPECT_EQ(l.tolerance, d.tolerance);
+  EXPECT_EQ(l.relative_tolerance, d.relative_tolerance);
+  EXPECT_EQ(l.fixed_starts, d.fixed_starts);
+  EXPECT_EQ(l.max_refused, d.max_refused);
+  EXPECT_EQ(l.q_diag, d.q_diag);
+  EXPECT_EQ(l.r_diag, d.r_diag);
+  EXPECT_EQ(l.output_policy, d.output_policy);
+  EXPECT_EQ(l.checkpoint_file, d.checkpoint_file);
+  EXPECT_EQ(l.resume, d.resume);
+  EXPECT_EQ(l.training, d.training);
+  EXPECT_EQ(l.episode_duration, d.episode_duration);
+  EXPECT_EQ(l.cut_radius, d.cut_radius);
+  EXPECT_EQ(l.starts.x_e, d.starts.x_e);
+  EXPECT_EQ(l.starts.y_e, d.starts.y_e);
+  EXPECT_EQ(l.starts.psi_e, d.starts.psi_e);
+  EXPECT_EQ(l.seed, d.seed);
+  EXPECT_EQ(l.reset_retry, d.reset_retry);
+  EXPECT_EQ(l.exit_when_done, d.exit_when_done);
+  EXPECT_EQ(l.probe.episodes, d.probe.episodes);
+  EXPECT_EQ(l.probe.duration, d.probe.duration);
+  EXPECT_EQ(l.probe.y_tolerance, d.probe.y_tolerance);
+  EXPECT_EQ(l.probe.hold, d.probe.hold);
+  EXPECT_EQ(l.safeguarded, d.safeguarded);
+  EXPECT_EQ(l.safeguard.initial_step, d.safeguard.initial_step);
+  EXPECT_EQ(l.safeguard.min_step, d.safeguard.min_step);
+  EXPECT_EQ(l.safeguard.tracking_tolerance, d.safeguard.tracking_tolerance);
+  EXPECT_EQ(l.safeguard.region.x_e, d.safeguard.region.x_e);
+  EXPECT_EQ(l.safeguard.region.y_e, d.safeguard.region.y_e);
+  EXPECT_EQ(l.safeguard.region.psi_e, d.safeguard.region.psi_e);
+  EXPECT_EQ(l.episode_air.has_value(), d.episode_air.has_value());
+}
+
 TEST(LearnerParams, ProbeKeysAreReadAndAHoldNotShorterThanTheEpisodeIsRefusedByName)
 {
   config::ParameterSet p(learner::LearnerParams::schema());
