@@ -43,13 +43,14 @@ function(curvetrack_add_executable name)
 endfunction()
 
 # The test sets of the sanitizer builds (deploy/run-tests.sh --sanitize, docs/testing.md), as CTest
-# labels: "asan" (ASan + UBSan): every unit test but those labelled slow (the integration tests
-# would add the whole tree's sanitizer build of every executable to CI: docs/testing.md); "tsan":
+# labels: "asan" (ASan + UBSan): every unit test but those labelled slow, and the integration tests
+# that opt in with LABELS ... asan (those whose executables are few: the whole tree's sanitizer
+# build of every executable would not fit CI, docs/testing.md); "tsan":
 # the unit tests of the DDS layer, the service library and the services (tests/ folders matching
 # CURVETRACK_TSAN_FOLDERS). Each set also gets a target that builds just it: tests-asan, tests-tsan.
 set(CURVETRACK_TSAN_FOLDERS "^(common/dds|common/service|services/.+)$")
 
-# curvetrack_add_gtest(NAME SOURCES a.cpp ... [DEPS target ...] [LABELS unit|integration [slow]] [TIMEOUT s])
+# curvetrack_add_gtest(NAME SOURCES a.cpp ... [DEPS target ...] [LABELS unit|integration [slow] [asan]] [TIMEOUT s])
 # A GoogleTest executable in build/tests/, its cases registered with CTest one by one, labelled
 # with LABELS (default unit), its folder under tests/ (e.g. common/dds) and its sanitizer sets.
 function(curvetrack_add_gtest name)
@@ -62,8 +63,10 @@ function(curvetrack_add_gtest name)
   endif()
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
   list(APPEND ARG_LABELS ${folder})
-  if("unit" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS)
+  if("unit" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS AND NOT "asan" IN_LIST ARG_LABELS)
     list(APPEND ARG_LABELS asan)
+  endif()
+  if("asan" IN_LIST ARG_LABELS)
     set_property(GLOBAL APPEND PROPERTY CURVETRACK_TESTS_asan ${name})
   endif()
   if("unit" IN_LIST ARG_LABELS AND folder MATCHES "${CURVETRACK_TSAN_FOLDERS}")

@@ -4,8 +4,9 @@
 #
 #   deploy/run-tests.sh [ctest arguments...]     e.g. deploy/run-tests.sh -L unit
 #   deploy/run-tests.sh --sanitize address [ctest arguments...]
-#       ASan + UBSan build in build-asan/: every unit test but the slow ones
-#       (CTest label asan); a report of any process, test or started executable, fails the run.
+#       ASan + UBSan build in build-asan/: every unit test but the slow ones, and the DDS-contract
+#       and vehicle-side integration tests with the executables they start (CTest label asan); a
+#       report of any process, test or started executable, fails the run.
 #   deploy/run-tests.sh --sanitize thread [ctest arguments...]
 #       TSan build in build-tsan/: the unit tests of the DDS layer, the service library and the
 #       services (label tsan); Fast DDS' own races are suppressed (deploy/sanitizers/tsan.supp).

@@ -2,10 +2,11 @@
 add_executable(curvetrack-dds-probe dds_probe.cpp)
 target_link_libraries(curvetrack-dds-probe PRIVATE curvetrack_dds curvetrack_test_support)
 
+# Also in the ASan + UBSan set (deploy/run-tests.sh --sanitize address): one probe executable.
 curvetrack_add_gtest(test_integration_dds
   SOURCES test_dds_contract.cpp
   DEPS curvetrack_dds curvetrack_test_process
-  LABELS integration
+  LABELS integration asan
   TIMEOUT 120)
 add_dependencies(test_integration_dds curvetrack-dds-probe)
 
