@@ -31,16 +31,16 @@ std::string ProbeResult::describe() const
 
 AdmissibilityProbe::AdmissibilityProbe(ProbeSettings settings) : settings_(settings) { settings_.validate(); }
 
-void AdmissibilityProbe::add(const std::string& vehicle, const curvetrack_msgs::msg::IrlSample& m)
+void AdmissibilityProbe::add(const std::string& vehicle, const FlightSample& m)
 {
-  Track& t = tracks_[{vehicle, m.episode()}];
+  Track& t = tracks_[{vehicle, m.episode}];
   if (t.finished) return;
-  const double end = time::to_seconds(time::from_idl(m.header().stamp()));
-  const double start = end - m.interval();
+  const double end = m.end_seconds();
+  const double start = m.start_seconds();
   if (!std::isfinite(end) || !std::isfinite(start)) return;
   if (t.samples == 0 || start < t.first_start) t.first_start = start;
   t.last_end = std::max(t.last_end, end);
-  for (const auto& [e, at] : {std::make_pair(&m.e_start(), start), std::make_pair(&m.e_end(), end)}) {
+  for (const auto& [e, at] : {std::make_pair(&m.irl.e_start, start), std::make_pair(&m.irl.e_end, end)}) {
     const double x = (*e)[0], y = (*e)[1];
     if (!std::isfinite(x) || !std::isfinite(y)) {
       t.max_abs = INFINITY;  // a non-finite error is as bad as leaving the compact set

@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-#include "curvetrack_msgs/IrlSample.h"
+#include "learner/flight_sample.hpp"
 
 namespace curvetrack::learner {
 
@@ -38,7 +38,7 @@ class AdmissibilityProbe {
   explicit AdmissibilityProbe(ProbeSettings settings);
 
   // A sample of a probe episode (ignored once that episode was classified).
-  void add(const std::string& vehicle, const curvetrack_msgs::msg::IrlSample& sample);
+  void add(const std::string& vehicle, const FlightSample& sample);
   // The episode ended (duration reached, or cut beyond the compact set): classify it. An episode
   // without samples is not counted (another one is flown instead).
   void finish(const std::string& vehicle, std::uint32_t episode, bool cut);

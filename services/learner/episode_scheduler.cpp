@@ -139,14 +139,14 @@ std::uint32_t EpisodeScheduler::active_episode(const std::string& vehicle) const
   return it != vehicles_.end() && it->second.acknowledged ? it->second.requested : 0;
 }
 
-bool EpisodeScheduler::on_sample(const std::string& vehicle, const msg::IrlSample& s)
+bool EpisodeScheduler::on_sample(const std::string& vehicle, const FlightSample& s)
 {
   auto it = vehicles_.find(vehicle);
   if (it == vehicles_.end()) return false;
   Vehicle& v = it->second;
-  if (!v.acknowledged || v.want_new || s.episode() != v.requested) return false;
-  const double elapsed = time::to_seconds(time::from_idl(s.header().stamp()) - v.start_ns);
-  const bool cut = std::abs(s.e_end()[0]) > cut_radius_ || std::abs(s.e_end()[1]) > cut_radius_;
+  if (!v.acknowledged || v.want_new || s.episode != v.requested) return false;
+  const double elapsed = time::to_seconds(s.end_ns - v.start_ns);
+  const bool cut = std::abs(s.irl.e_end[0]) > cut_radius_ || std::abs(s.irl.e_end[1]) > cut_radius_;
   if (cut) ++cut_;
   if (cut || elapsed >= episode_duration_) {
     v.want_new = true;

@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "curvetrack_msgs/EpisodeStart.h"
-#include "curvetrack_msgs/IrlSample.h"
 #include "curvetrack_msgs/Path.h"
 #include "curvetrack_msgs/SimCommand.h"
+#include "learner/flight_sample.hpp"
 #include "learning/tracking_evaluation.hpp"
 #include "path/path.hpp"
 
@@ -52,7 +52,7 @@ class EpisodeScheduler {
   std::string set_path(const std::string& vehicle, const curvetrack_msgs::msg::Path& path);
   void on_episode_start(const curvetrack_msgs::msg::EpisodeStart& start);
   // Called for every sample of the vehicle: true if it ended the current episode.
-  bool on_sample(const std::string& vehicle, const curvetrack_msgs::msg::IrlSample& sample);
+  bool on_sample(const std::string& vehicle, const FlightSample& sample);
   // Resets to send now (new episodes, or retries of unacknowledged ones).
   std::vector<curvetrack_msgs::msg::SimCommand> due(WallTime now);
   // Common random numbers: every vehicle starts its sequence of starts again from the seed, with

@@ -56,7 +56,7 @@ void PolicyLearner::start(double v_d, const InputBox& box, const std::optional<C
   started_ = true;
 }
 
-bool PolicyLearner::add_sample(const curvetrack_msgs::msg::IrlSample& m)
+bool PolicyLearner::add_sample(const FlightSample& m)
 {
   ++received_;
   auto drop = [this] {
@@ -64,34 +64,27 @@ bool PolicyLearner::add_sample(const curvetrack_msgs::msg::IrlSample& m)
     return false;
   };
   if (!started_ || done()) return drop();
-  learning::IrlSample s;
-  s.policy_version = m.policy_version();
-  for (int i = 0; i < 3; ++i) {
-    s.e_start[i] = m.e_start()[i];
-    s.e_end[i] = m.e_end()[i];
-  }
-  s.rho = m.rho();
-  s.interval = m.interval();
+  const learning::IrlSample& s = m.irl;
   if (!(s.interval > 0.0)) return drop();
   if (params_.fixed_starts) {
     // A version learns only from episodes begun under it: the tail of an episode that an earlier
     // version started, flown after the switch, would make the batch depend on when the switch
     // landed. Decided from the samples alone, so a replay decides the same.
-    if (m.policy_version() != version_) {
-      last_foreign_episode_ = std::max(last_foreign_episode_, m.episode());
+    if (s.policy_version != version_) {
+      last_foreign_episode_ = std::max(last_foreign_episode_, m.episode);
       return drop();
     }
-    if (m.episode() <= last_foreign_episode_ || m.episode() < first_episode_) return drop();
+    if (m.episode <= last_foreign_episode_ || m.episode < first_episode_) return drop();
   }
   const double cut = params_.cut_radius;  // the compact set of the paper: data outside is cut off
   const bool outside =
       std::abs(s.e_start.x()) > cut || std::abs(s.e_start.y()) > cut || std::abs(s.e_end.x()) > cut || std::abs(s.e_end.y()) > cut;
-  if (params_.fixed_starts && m.episode() != 0) {
+  if (params_.fixed_starts && m.episode != 0) {
     // Only the episode's window (episode_duration from its first sample, until a cut) is learnt
     // from, as the episode scheduler ends it: what the vehicle flies until the next reset lands
     // depends on timing.
-    const double end = time::to_seconds(time::from_idl(m.header().stamp()));
-    auto [it, fresh] = episode_windows_.try_emplace(m.episode(), EpisodeWindow{end - s.interval, false});
+    const double end = m.end_seconds();
+    auto [it, fresh] = episode_windows_.try_emplace(m.episode, EpisodeWindow{m.start_seconds(), false});
     if (fresh) episode_windows_.erase(episode_windows_.begin(), episode_windows_.lower_bound(last_foreign_episode_));
     EpisodeWindow& w = it->second;
     if (w.closed || end - w.start > params_.episode_duration + 1e-6) return drop();

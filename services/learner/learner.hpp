@@ -14,10 +14,10 @@
 
 #include "control/cost.hpp"
 #include "control/critic_basis.hpp"
-#include "curvetrack_msgs/IrlSample.h"
 #include "curvetrack_msgs/LearnerStatus.h"
 #include "curvetrack_msgs/Policy.h"
 #include "learner/checkpoint.hpp"
+#include "learner/flight_sample.hpp"
 #include "learner/learner_params.hpp"
 #include "learning/irl_sample.hpp"
 #include "learning/policy_file.hpp"
@@ -49,7 +49,7 @@ class PolicyLearner {
   bool started() const { return started_; }
 
   // False when dropped (other version, outside the compact set, not finite, or finished).
-  bool add_sample(const curvetrack_msgs::msg::IrlSample& sample);
+  bool add_sample(const FlightSample& sample);
   // fixed_starts: the current version learns only from this episode on (its own sequence of starts;
   // in a fleet another vehicle may still fly an earlier episode when the new version reaches it).
   void set_first_episode(std::uint32_t episode) { first_episode_ = episode; }

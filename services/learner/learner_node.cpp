@@ -6,6 +6,7 @@
 
 #include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
+#include "learner/learner_messages.hpp"
 #include "service/log.hpp"
 
 namespace curvetrack::learner {
@@ -46,7 +47,7 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
           // Checked here: the samples are used later, on the learner's own thread.
           if (!dds::accept_stamp(node_, v + "/learning/samples", "header.stamp", m.header().stamp())) return;
           std::lock_guard<std::mutex> lock(mutex_);
-          supervisor_.on_sample(v, m);
+          supervisor_.on_sample(v, from_msg(m));
           wake_.notify_all();
         });
   }

@@ -56,7 +56,7 @@ std::string TrainingSupervisor::on_path(const std::string& vehicle, const msg::P
 
 void TrainingSupervisor::on_episode_start(const msg::EpisodeStart& start) { scheduler_.on_episode_start(start); }
 
-void TrainingSupervisor::on_sample(const std::string& vehicle, const msg::IrlSample& sample)
+void TrainingSupervisor::on_sample(const std::string& vehicle, const FlightSample& sample)
 {
   samples_.emplace_back(vehicle, sample);
 }
@@ -96,7 +96,7 @@ void TrainingSupervisor::await_switch()
   sequence_started_ = false;
   // What waited for earlier episodes belongs to the version just replaced: dropped (and counted).
   for (const auto& [episode, p] : pending_)
-    for (const msg::IrlSample& s : p.samples) learner_.add_sample(s);
+    for (const FlightSample& s : p.samples) learner_.add_sample(s);
   pending_.clear();
   release_next_ = 0;
   scheduler_.hold(true);
@@ -123,13 +123,13 @@ void TrainingSupervisor::on_switch_seen(const std::string& vehicle)
   if (awaiting_vehicles_.empty()) awaiting_version_ = 0;
 }
 
-void TrainingSupervisor::offer(const msg::IrlSample& sample, bool ended)
+void TrainingSupervisor::offer(const FlightSample& sample, bool ended)
 {
-  if (release_next_ == 0 || sample.episode() < release_next_) {
+  if (release_next_ == 0 || sample.episode < release_next_) {
     learner_.add_sample(sample);  // an earlier sequence (dropped), or the tail of a released episode
     return;
   }
-  PendingEpisode& p = pending_[sample.episode()];
+  PendingEpisode& p = pending_[sample.episode];
   p.samples.push_back(sample);
   if (ended) p.complete = true;
   release();
@@ -145,7 +145,7 @@ void TrainingSupervisor::release()
       if (!given_up) {
         if (it == pending_.end()) return;
         // The current episode: its samples go on at once, the rest of it follows them.
-        std::vector<msg::IrlSample>& samples = it->second.samples;
+        std::vector<FlightSample>& samples = it->second.samples;
         std::size_t used = 0;
         while (used < samples.size() && !learner_.batch_ready()) learner_.add_sample(samples[used++]);
         samples.erase(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(used));
@@ -153,7 +153,7 @@ void TrainingSupervisor::release()
       }
     }
     if (it != pending_.end()) {
-      for (const msg::IrlSample& s : it->second.samples) {
+      for (const FlightSample& s : it->second.samples) {
         if (learner_.batch_ready()) break;
         learner_.add_sample(s);
       }
@@ -282,13 +282,13 @@ TickResult TrainingSupervisor::tick()
       if (params_.training) {
         // A controller flies the new version: its vehicle's episodes start now (the sequence's
         // first start for the first vehicle).
-        if (awaiting_version_ != 0 && sample.policy_version() == awaiting_version_) on_switch_seen(vehicle);
-        const bool active = scheduler_.active_episode(vehicle) == sample.episode();
+        if (awaiting_version_ != 0 && sample.irl.policy_version == awaiting_version_) on_switch_seen(vehicle);
+        const bool active = scheduler_.active_episode(vehicle) == sample.episode;
         const std::uint64_t cut_before = scheduler_.episodes_cut();
         const bool ended = scheduler_.on_sample(vehicle, sample);
         if (probing_) {
           if (active) probe_.add(vehicle, sample);
-          if (ended) probe_.finish(vehicle, sample.episode(), scheduler_.episodes_cut() > cut_before);
+          if (ended) probe_.finish(vehicle, sample.episode, scheduler_.episodes_cut() > cut_before);
           if (probe_.done()) {
             end_probe(r);
             phase_ = TrainingPhase::kCollecting;
@@ -296,7 +296,7 @@ TickResult TrainingSupervisor::tick()
           }
           continue;
         }
-        if (sample.episode() < first_training_episode_) continue;  // flown during the probe
+        if (sample.episode < first_training_episode_) continue;  // flown during the probe
         if (params_.fixed_starts) {
           offer(sample, ended);
           continue;

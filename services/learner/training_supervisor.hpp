@@ -43,7 +43,6 @@
 #include <vector>
 
 #include "curvetrack_msgs/EpisodeStart.h"
-#include "curvetrack_msgs/IrlSample.h"
 #include "curvetrack_msgs/LearnerStatus.h"
 #include "curvetrack_msgs/Path.h"
 #include "curvetrack_msgs/Policy.h"
@@ -51,6 +50,7 @@
 #include "learner/admissibility_probe.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/episode_scheduler.hpp"
+#include "learner/flight_sample.hpp"
 #include "learner/learner_params.hpp"
 #include "learning/policy_file.hpp"
 
@@ -105,7 +105,7 @@ class TrainingSupervisor {
   // Events (any time). on_path: "" if usable, else why it was refused (to be counted).
   std::string on_path(const std::string& vehicle, const curvetrack_msgs::msg::Path& path);
   void on_episode_start(const curvetrack_msgs::msg::EpisodeStart& start);
-  void on_sample(const std::string& vehicle, const curvetrack_msgs::msg::IrlSample& sample);  // queued
+  void on_sample(const std::string& vehicle, const FlightSample& sample);  // queued
   // The loop's turn: starts the learner once a path is known, processes the queued samples,
   // updates, sends the resets due, and the status every second.
   TickResult tick();
@@ -139,7 +139,7 @@ class TrainingSupervisor {
   void start_sequence();
   // fixed_starts: samples reach the learner in episode order (the order one vehicle flies them), so
   // the batch does not depend on how the vehicles' samples interleave; later episodes wait here.
-  void offer(const curvetrack_msgs::msg::IrlSample& sample, bool ended);
+  void offer(const FlightSample& sample, bool ended);
   void release();
 
   LearnerParams params_;
@@ -152,7 +152,7 @@ class TrainingSupervisor {
 
   TrainingPhase phase_ = TrainingPhase::kWaiting;
   int exit_code_ = 0;
-  std::deque<std::pair<std::string, curvetrack_msgs::msg::IrlSample>> samples_;
+  std::deque<std::pair<std::string, FlightSample>> samples_;
   std::optional<curvetrack_msgs::msg::Path> first_path_;
   std::optional<Clock::time_point> first_tick_;
   Clock::time_point next_waiting_note_{};
@@ -166,7 +166,7 @@ class TrainingSupervisor {
   std::set<std::string> awaiting_vehicles_;   // fixed_starts: not yet seen flying awaiting_version_
   bool sequence_started_ = false;             // the awaited version's starts have begun
   struct PendingEpisode {
-    std::vector<curvetrack_msgs::msg::IrlSample> samples;
+    std::vector<FlightSample> samples;
     bool complete = false;
   };
   std::map<std::uint32_t, PendingEpisode> pending_;  // fixed_starts: episodes waiting for earlier ones

@@ -1,3 +1,3 @@
 curvetrack_add_gtest(test_learner_service
-  SOURCES test_learner.cpp test_training_supervisor.cpp
+  SOURCES test_learner.cpp test_learner_messages.cpp test_training_supervisor.cpp
   DEPS curvetrack_learner_lib curvetrack_learning curvetrack_test_process)

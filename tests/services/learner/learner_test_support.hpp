@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "control/irl_controller.hpp"
-#include "curvetrack_msgs/IrlSample.h"
 #include "curvetrack_msgs/Path.h"
+#include "learner/flight_sample.hpp"
 #include "learner/learner.hpp"
 #include "learning/closed_loop.hpp"
 #include "path/path_file.hpp"
@@ -26,25 +26,18 @@ inline learner::LearnerParams small_params()
   return p;
 }
 
-inline curvetrack_msgs::msg::IrlSample to_message(const learning::IrlSample& s, std::uint32_t episode = 0,
-                                                  double stamp = 0.0)
+// s as the learner's logic receives it: flown in episode, its interval ending at stamp [s].
+inline learner::FlightSample flight_sample(const learning::IrlSample& s, std::uint32_t episode = 0, double stamp = 0.0)
 {
-  curvetrack_msgs::msg::IrlSample m;
-  time::to_idl(time::seconds_to_nanoseconds(stamp), m.header().stamp());
-  m.policy_version(s.policy_version);
-  m.episode(episode);
-  for (int i = 0; i < 3; ++i) {
-    m.e_start()[i] = s.e_start[i];
-    m.e_end()[i] = s.e_end[i];
-  }
-  m.rho(s.rho);
-  m.interval(s.interval);
-  return m;
+  learner::FlightSample f;
+  f.irl = s;
+  f.episode = episode;
+  f.end_ns = time::seconds_to_nanoseconds(stamp);
+  return f;
 }
 
 // On-policy samples of the learner's current policy, flown on the kinematic model.
-inline std::vector<curvetrack_msgs::msg::IrlSample> fly_samples(const learner::PolicyLearner& l, int episodes,
-                                                                std::uint64_t seed)
+inline std::vector<learner::FlightSample> fly_samples(const learner::PolicyLearner& l, int episodes, std::uint64_t seed)
 {
   const path::Path path = path::load_path_file(kTrainingPath).path;
   control::CriticPolicy policy;
@@ -53,7 +46,7 @@ inline std::vector<curvetrack_msgs::msg::IrlSample> fly_samples(const learner::P
   control::IrlController controller(policy);
   learning::EpisodeRunner runner(path);
   learning::StartSampler sampler(path, learning::StartBox{}, seed);
-  std::vector<curvetrack_msgs::msg::IrlSample> out;
+  std::vector<learner::FlightSample> out;
   for (int e = 0; e < episodes; ++e) {
     const learning::TrackingStart start = sampler.next(19.0 * 10.0);
     learning::EpisodeSettings es;
@@ -63,7 +56,7 @@ inline std::vector<curvetrack_msgs::msg::IrlSample> fly_samples(const learner::P
     es.sample_interval = 0.1;
     es.sample_spacing = 0.5;
     es.policy_version = l.version();
-    for (const auto& s : runner.run(controller, es).samples) out.push_back(to_message(s));
+    for (const auto& s : runner.run(controller, es).samples) out.push_back(flight_sample(s));
   }
   return out;
 }

@@ -52,8 +52,8 @@ TEST(PolicyLearner, AFullOnPolicyBatchGivesTheNextVersion)
   EXPECT_NEAR(o.delta, (l.weights() - W0).norm(), 1e-12);
   // Samples of the old version are dropped from now on.
   const auto old = fly_samples(l, 1, 4);  // flown with the new version: accepted
-  msg::IrlSample stale = old.front();
-  stale.policy_version(1);
+  learner::FlightSample stale = old.front();
+  stale.irl.policy_version = 1;
   const auto dropped = l.samples_dropped();
   EXPECT_FALSE(l.add_sample(stale));
   EXPECT_EQ(l.samples_dropped(), dropped + 1);
@@ -64,11 +64,11 @@ TEST(PolicyLearner, SamplesOutsideTheCompactSetAreCut)
 {
   learner::PolicyLearner l(small_params());
   l.start(19.0, InputBox{});
-  msg::IrlSample s = fly_samples(l, 1, 1).front();
-  s.e_end()[1] = 301.0;
+  learner::FlightSample s = fly_samples(l, 1, 1).front();
+  s.irl.e_end[1] = 301.0;
   EXPECT_FALSE(l.add_sample(s));
-  s.e_end()[1] = 0.0;
-  s.interval(0.0);
+  s.irl.e_end[1] = 0.0;
+  s.irl.interval = 0.0;
   EXPECT_FALSE(l.add_sample(s));
   EXPECT_EQ(l.batch_fill(), 0u);
 }
@@ -164,9 +164,9 @@ TEST(EpisodeScheduler, ResetsAreSeededAcknowledgedAndEnded)
   EXPECT_TRUE(a.due(t0 + std::chrono::seconds(5)).empty());
   learning::IrlSample s;
   s.interval = 0.1;
-  EXPECT_FALSE(a.on_sample("/uav1", to_message(s, 1, 12.0)));
-  EXPECT_FALSE(a.on_sample("/uav1", to_message(s, 0, 16.0)));  // another episode's sample
-  EXPECT_TRUE(a.on_sample("/uav1", to_message(s, 1, 15.0)));   // duration reached
+  EXPECT_FALSE(a.on_sample("/uav1", flight_sample(s, 1, 12.0)));
+  EXPECT_FALSE(a.on_sample("/uav1", flight_sample(s, 0, 16.0)));  // another episode's sample
+  EXPECT_TRUE(a.on_sample("/uav1", flight_sample(s, 1, 15.0)));   // duration reached
   const auto next = a.due(t0 + std::chrono::seconds(6));
   ASSERT_EQ(next.size(), 1u);
   EXPECT_EQ(next.front().episode(), 2u);
@@ -174,7 +174,7 @@ TEST(EpisodeScheduler, ResetsAreSeededAcknowledgedAndEnded)
   time::to_idl(time::seconds_to_nanoseconds(15.02), ack.header().stamp());
   a.on_episode_start(ack);
   s.e_end = Eigen::Vector3d(0.0, -350.0, 0.0);
-  EXPECT_TRUE(a.on_sample("/uav1", to_message(s, 2, 15.5)));  // left the compact set: cut
+  EXPECT_TRUE(a.on_sample("/uav1", flight_sample(s, 2, 15.5)));  // left the compact set: cut
   EXPECT_EQ(a.episodes_cut(), 1u);
   EXPECT_EQ(a.next_episode(), 3u);
 }
@@ -210,14 +210,14 @@ TEST(PolicyLearner, RelativeToleranceIsScaleFree)
 namespace {
 
 // A probe sample of `episode` over [t - 0.1, t] with y_e going from y0 to y1 (x_e = 0).
-msg::IrlSample probe_sample(std::uint32_t episode, double t, double y0, double y1, double x = 0.0)
+learner::FlightSample probe_sample(std::uint32_t episode, double t, double y0, double y1, double x = 0.0)
 {
   learning::IrlSample s;
   s.policy_version = 1;
   s.e_start = Eigen::Vector3d(x, y0, 0.0);
   s.e_end = Eigen::Vector3d(x, y1, 0.0);
   s.interval = 0.1;
-  return to_message(s, episode, t);
+  return flight_sample(s, episode, t);
 }
 
 learner::ProbeSettings probe_settings(int episodes)
@@ -380,11 +380,11 @@ TEST(PolicyLearner, WithFixedStartsAVersionLearnsOnlyFromEpisodesBegunUnderIt)
   p.fixed_starts = true;
   learner::PolicyLearner l(p);
   l.start(19.0, InputBox{});
-  msg::IrlSample s = fly_samples(l, 1, 3).front();  // version 1
+  learner::FlightSample s = fly_samples(l, 1, 3).front();  // version 1
   auto in_episode = [&](std::uint32_t version, std::uint32_t episode) {
-    msg::IrlSample m = s;
-    m.policy_version(version);
-    m.episode(episode);
+    learner::FlightSample m = s;
+    m.irl.policy_version = version;
+    m.episode = episode;
     return m;
   };
   EXPECT_TRUE(l.add_sample(in_episode(1, 3)));
@@ -458,7 +458,7 @@ TEST(EpisodeScheduler, WithEpisodeAirEachResetFollowsAWindOfItsStartAndRepeatsAf
   a.on_episode_start(ack);
   learning::IrlSample s;
   s.interval = 0.1;
-  ASSERT_TRUE(a.on_sample("/uav1", to_message(s, 1, 7.0)));
+  ASSERT_TRUE(a.on_sample("/uav1", flight_sample(s, 1, 7.0)));
   const auto second = a.due(t0 + std::chrono::seconds(2));
   ASSERT_EQ(second.size(), 2u);
   EXPECT_NE(second[0].seed(), wind.seed());
@@ -482,9 +482,9 @@ TEST(EpisodeScheduler, WithEpisodeAirEachResetFollowsAWindOfItsStartAndRepeatsAf
 namespace {
 // A batch flown by the learner's current policy whose costs are scaled: a stand-in for a policy
 // that flies worse (factor > 1) or better (< 1) than the fit predicts.
-std::vector<msg::IrlSample> scaled(std::vector<msg::IrlSample> batch, double factor)
+std::vector<learner::FlightSample> scaled(std::vector<learner::FlightSample> batch, double factor)
 {
-  for (auto& s : batch) s.rho(s.rho() * factor);
+  for (auto& s : batch) s.irl.rho *= factor;
   return batch;
 }
 }  // namespace
@@ -607,15 +607,15 @@ TEST(EpisodeScheduler, SharedStartsDealOneVehiclesSequenceToTheFleet)
   for (int i = 0; i < 4; ++i) {
     const auto c = reference.due(t0);
     starts.push_back(c.front());
-    reference.on_sample("/uav1", msg::IrlSample());  // (unacknowledged: ends nothing)
+    reference.on_sample("/uav1", learner::FlightSample());  // (unacknowledged: ends nothing)
     // End the episode the way the sim and the samples would.
     msg::EpisodeStart ack;
     ack.vehicle("/uav1");
     ack.episode(c.front().episode());
     reference.on_episode_start(ack);
-    msg::IrlSample s;
-    s.episode(c.front().episode());
-    time::to_idl(time::seconds_to_nanoseconds(6.0), s.header().stamp());
+    learner::FlightSample s;
+    s.episode = c.front().episode();
+    s.end_ns = time::seconds_to_nanoseconds(6.0);
     ASSERT_TRUE(reference.on_sample("/uav1", s));
   }
   std::set<std::string> vehicles;
@@ -633,9 +633,9 @@ TEST(EpisodeScheduler, SharedStartsDealOneVehiclesSequenceToTheFleet)
   ack.episode(first[1].episode());
   fleet.on_episode_start(ack);
   EXPECT_TRUE(fleet.in_flight(first[1].episode()));
-  msg::IrlSample s;
-  s.episode(first[1].episode());
-  time::to_idl(time::seconds_to_nanoseconds(6.0), s.header().stamp());
+  learner::FlightSample s;
+  s.episode = first[1].episode();
+  s.end_ns = time::seconds_to_nanoseconds(6.0);
   ASSERT_TRUE(fleet.on_sample(first[1].vehicle(), s));
   EXPECT_FALSE(fleet.in_flight(first[1].episode()));
   const auto next = fleet.due(t0);

@@ -54,7 +54,7 @@ msg::EpisodeStart ack(std::uint32_t episode, double t_r)
   return m;
 }
 
-msg::IrlSample sample_at(std::uint32_t version, std::uint32_t episode, double stamp)
+learner::FlightSample sample_at(std::uint32_t version, std::uint32_t episode, double stamp)
 {
   learning::IrlSample s;
   s.policy_version = version;
@@ -62,7 +62,7 @@ msg::IrlSample sample_at(std::uint32_t version, std::uint32_t episode, double st
   s.e_start = Eigen::Vector3d(0.0, 1.0, 0.0);
   s.e_end = Eigen::Vector3d(0.0, 0.9, 0.0);
   s.rho = 0.1;
-  return to_message(s, episode, stamp);
+  return flight_sample(s, episode, stamp);
 }
 
 }  // namespace
@@ -215,8 +215,8 @@ TEST(TrainingSupervisor, ConvergenceEndsInConvergedAndWithoutExitWhenDoneTheLear
   EXPECT_EQ(kinds(sv.tick().actions), "PRS");  // policy, the first episode's reset, status
   sv.on_episode_start(ack(1, 0.0));
   for (const auto& s : fly_samples(sv.learner(), 6, 3)) {
-    msg::IrlSample in_episode = s;
-    in_episode.episode(1);
+    learner::FlightSample in_episode = s;
+    in_episode.episode = 1;
     sv.on_sample("/uav1", in_episode);
   }
   clock.t += 10s;
@@ -240,7 +240,7 @@ TEST(TrainingSupervisor, RefusedBatchesInARowStopTheRunAsAFailure)
   sv.on_path("/uav1", path_message());
   sv.tick();
   // The same sample over and over: a batch that determines nothing.
-  const msg::IrlSample same = fly_samples(sv.learner(), 1, 3).front();
+  const learner::FlightSample same = fly_samples(sv.learner(), 1, 3).front();
   for (int i = 0; i < p.batch_size; ++i) sv.on_sample("/uav1", same);
   auto r = sv.tick();
   EXPECT_EQ(sv.refused_batches(), 1u);
