@@ -34,20 +34,21 @@ FixedWingVehicle::FixedWingVehicle(FixedWingConfig config)
       limiter_(config_.box),
       steady_wind_ned_(enu_to_ned(config_.steady_wind_enu))
 {
-  reset(Pose{});
+  reset(ResetState{});
 }
 
-void FixedWingVehicle::reset(const Pose& pose)
+void FixedWingVehicle::reset(const ResetState& state)
 {
-  if (!(std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.z) && std::isfinite(pose.psi) &&
-        std::isfinite(pose.airspeed)))
+  const PlanarPose& pose = state.pose;
+  if (!(std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(state.z) && std::isfinite(pose.psi) &&
+        std::isfinite(state.airspeed)))
     throw std::invalid_argument("reset pose must be finite");
   const auto& ap = config_.autopilot;
-  const double airspeed = std::min(ap.airspeed_max, std::max(ap.airspeed_min, pose.airspeed));
+  const double airspeed = std::min(ap.airspeed_max, std::max(ap.airspeed_min, state.airspeed));
   trim_ = trim_level_flight(model_, airspeed);
   if (!trim_.feasible) trim_ = trim_level_flight(model_, ap.design_airspeed);
   state_ = RigidBodyState{};
-  state_.position_ned << pose.y, pose.x, -pose.z;
+  state_.position_ned << pose.y, pose.x, -state.z;
   state_.set_euler(0.0, trim_.alpha, heading_enu_to_ned(pose.psi));
   const Eigen::Vector3d air_body(trim_.airspeed * std::cos(trim_.alpha), 0.0, trim_.airspeed * std::sin(trim_.alpha));
   state_.velocity_body = air_body + state_.rotation().transpose() * steady_wind_ned_;
@@ -55,7 +56,7 @@ void FixedWingVehicle::reset(const Pose& pose)
   autopilot_.reset();
   // A new gust realisation per episode, still a pure function of (seed, reset count).
   gust_.reset(config_.seed + 0x9E3779B97F4A7C15ull * resets_++);
-  altitude_command_ = pose.z;
+  altitude_command_ = state.z;
   time_ = 0.0;
   last_u_v_ = trim_.airspeed;
   last_u_w_ = 0.0;

@@ -32,7 +32,7 @@ class FixedWingVehicle : public SimulatedVehicle {
  public:
   explicit FixedWingVehicle(FixedWingConfig config = {});
 
-  void reset(const Pose& pose) override;
+  void reset(const ResetState& state) override;
   void step(double u_v, double u_w, double dt) override;
   TruthState truth() const override;
   void set_steady_wind(const Eigen::Vector3d& wind_enu) override { steady_wind_ned_ = enu_to_ned(wind_enu); }

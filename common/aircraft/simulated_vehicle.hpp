@@ -9,15 +9,15 @@
 #include <utility>
 
 #include "core/input_box.hpp"
+#include "core/planar_pose.hpp"
 
 namespace curvetrack::aircraft {
 
-// Where a reset puts the vehicle: in level, unaccelerated flight at this pose.
-struct Pose {
-  double x = 0.0, y = 0.0;   // east, north [m]
-  double z = 100.0;          // up [m]; the fixed wing then holds this altitude
-  double psi = 0.0;          // heading, ENU, from +x counter-clockwise [rad]
-  double airspeed = 19.0;    // [m/s]; the fixed wing trims at it, clamped to its autopilot's [airspeed_min, airspeed_max]
+// Where a reset puts the vehicle: in level, unaccelerated flight at this pose, altitude and airspeed.
+struct ResetState {
+  PlanarPose pose;         // east, north [m], heading [rad]
+  double z = 100.0;        // up [m]; the fixed wing then holds this altitude
+  double airspeed = 19.0;  // [m/s]; the fixed wing trims at it, clamped to its autopilot's [airspeed_min, airspeed_max]
 };
 
 // Field for field the content of idl/SimTruth.idl (the service adds header and step).
@@ -38,7 +38,7 @@ struct TruthState {
 class SimulatedVehicle {
  public:
   virtual ~SimulatedVehicle() = default;
-  virtual void reset(const Pose& pose) = 0;
+  virtual void reset(const ResetState& state) = 0;
   // Applies the command (u_v airspeed [m/s], u_w heading rate ENU [rad/s]) for dt seconds.
   virtual void step(double u_v, double u_w, double dt) = 0;
   virtual TruthState truth() const = 0;

@@ -30,7 +30,7 @@ const path::Path& require_path(const ControlContext& c, const char* who)
 }
 
 // Nearest arc length, searched locally around the previous one when there is one.
-double nearest_s(const path::Path& path, const VehiclePose& v, bool& has_hint, double& hint, double window)
+double nearest_s(const path::Path& path, const PlanarPose& v, bool& has_hint, double& hint, double window)
 {
   hint = has_hint ? path.nearest(v.x, v.y, hint, window) : path.nearest(v.x, v.y);
   has_hint = true;

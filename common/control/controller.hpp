@@ -12,7 +12,7 @@
 namespace curvetrack::control {
 
 struct ControlContext {
-  VehiclePose vehicle;              // current estimate of the vehicle pose (psi: the angle the error uses)
+  PlanarPose vehicle;               // current estimate of the vehicle pose (psi: the angle the error uses)
   path::PathPoint vtp;              // the virtual target point s(t) = s0 + v_d (t - t0)
   double v_d = 19.0;                // VTP speed [m/s]
   const path::Path* path = nullptr; // the reference path (look-ahead baselines need it)

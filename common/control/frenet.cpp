@@ -6,14 +6,14 @@
 
 namespace curvetrack::control {
 
-Eigen::Vector3d frenet_error(const VehiclePose& vehicle, const path::PathPoint& vtp)
+Eigen::Vector3d frenet_error(const PlanarPose& vehicle, const path::PathPoint& vtp)
 {
   const double c = std::cos(vtp.psi), s = std::sin(vtp.psi);
   const double dx = vehicle.x - vtp.x, dy = vehicle.y - vtp.y;
   return {c * dx + s * dy, -s * dx + c * dy, wrap_angle(vehicle.psi - vtp.psi)};
 }
 
-VehiclePose pose_from_error(const Eigen::Vector3d& e, const path::PathPoint& vtp)
+PlanarPose pose_from_error(const Eigen::Vector3d& e, const path::PathPoint& vtp)
 {
   const double c = std::cos(vtp.psi), s = std::sin(vtp.psi);
   return {vtp.x + c * e.x() - s * e.y(), vtp.y + s * e.x() + c * e.y(), wrap_angle(vtp.psi + e.z())};

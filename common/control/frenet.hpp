@@ -3,23 +3,17 @@
 
 #include <Eigen/Core>
 
+#include "core/planar_pose.hpp"
 #include "path/path.hpp"
 
 namespace curvetrack::control {
 
-// Vehicle pose in the local ENU frame (x east, y north [m], psi from +x CCW [rad]).
-struct VehiclePose {
-  double x = 0.0;
-  double y = 0.0;
-  double psi = 0.0;
-};
-
 // x_e = (x_e along-track + ahead, y_e cross-track + left, psi_e in (-pi, pi]).
-Eigen::Vector3d frenet_error(const VehiclePose& vehicle, const path::PathPoint& vtp);
+Eigen::Vector3d frenet_error(const PlanarPose& vehicle, const path::PathPoint& vtp);
 
 // The pose that has error e with respect to vtp (the inverse of frenet_error; used to place a
 // vehicle at a chosen initial error).
-VehiclePose pose_from_error(const Eigen::Vector3d& e, const path::PathPoint& vtp);
+PlanarPose pose_from_error(const Eigen::Vector3d& e, const path::PathPoint& vtp);
 
 // f_e(x_e) for a VTP moving at v_d on a path of curvature kappa_d: the drift of the error under
 // the feed-forward-free part, i.e. x_e' = f_e + g_e u with u the total command.

@@ -6,7 +6,7 @@
 
 namespace curvetrack::control {
 
-LedMotion lead_motion(const VehiclePose& pose, const Eigen::Vector2d& ground_velocity, double heading_rate,
+LedMotion lead_motion(const PlanarPose& pose, const Eigen::Vector2d& ground_velocity, double heading_rate,
                       double horizon)
 {
   if (!std::isfinite(horizon) || horizon < 0.0)

@@ -18,7 +18,7 @@
 namespace curvetrack::control {
 
 struct LedMotion {
-  VehiclePose pose;                                           // led pose [m, m, rad]
+  PlanarPose pose;                                            // led pose [m, m, rad]
   Eigen::Vector2d ground_velocity = Eigen::Vector2d::Zero();  // led ground velocity (ENU) [m/s]
 };
 
@@ -26,7 +26,7 @@ struct LedMotion {
 // meanwhile: psi + r h, position + h v_g along the course at mid-horizon. horizon = 0 gives the
 // input back. Non-finite rates or velocities count as zero (the estimator does not know them yet).
 // Throws std::invalid_argument for a negative or non-finite horizon.
-LedMotion lead_motion(const VehiclePose& pose, const Eigen::Vector2d& ground_velocity, double heading_rate,
+LedMotion lead_motion(const PlanarPose& pose, const Eigen::Vector2d& ground_velocity, double heading_rate,
                       double horizon);
 
 }  // namespace curvetrack::control

@@ -50,8 +50,8 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
   };
   bool at_end = false;
   path::PathPoint vtp = vtp_at(0.0, at_end);
-  control::VehiclePose pose_c = control::pose_from_error(st.e0, vtp);
-  model::Pose pose{pose_c.x, pose_c.y, pose_c.psi};
+  PlanarPose pose_c = control::pose_from_error(st.e0, vtp);
+  PlanarPose pose{pose_c.x, pose_c.y, pose_c.psi};
 
   if (st.record) out.rows.reserve(static_cast<std::size_t>(steps));
   // IRL samples: the one integrator of rho, shared with the onboard controller.
@@ -97,7 +97,7 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     out.max_position_error = std::max(out.max_position_error, std::max(std::abs(e.x()), std::abs(e.y())));
     if (!controller.box().contains(cmd.u_v, cmd.u_w)) ++out.outside_box;
 
-    const model::Pose next = model_.step(pose, cmd.u_v, cmd.u_w, st.dt);
+    const PlanarPose next = model_.step(pose, cmd.u_v, cmd.u_w, st.dt);
     // E at the end of the step, for the trapezoid (U is constant over the step: zero-order hold).
     bool end_flag = false;
     const path::PathPoint vtp_next = vtp_at(t + st.dt, end_flag);

@@ -13,17 +13,19 @@ void KinematicModelParams::validate() const
 
 KinematicModel::KinematicModel(KinematicModelParams params) : params_(params) { params_.validate(); }
 
-Eigen::Vector3d KinematicModel::derivative(const Pose& p, double u_v, double u_w)
+Eigen::Vector3d KinematicModel::derivative(const PlanarPose& p, double u_v, double u_w)
 {
   return {u_v * std::cos(p.psi), u_v * std::sin(p.psi), u_w};
 }
 
-Pose KinematicModel::step(const Pose& p, double u_v, double u_w, double dt) const
+PlanarPose KinematicModel::step(const PlanarPose& p, double u_v, double u_w, double dt) const
 {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("kinematic model: dt must be finite and > 0");
   const double h = dt / params_.substeps;
-  Pose q = p;
-  auto shifted = [](const Pose& a, const Eigen::Vector3d& d, double s) { return Pose{a.x + s * d.x(), a.y + s * d.y(), a.psi + s * d.z()}; };
+  PlanarPose q = p;
+  auto shifted = [](const PlanarPose& a, const Eigen::Vector3d& d, double s) {
+    return PlanarPose{a.x + s * d.x(), a.y + s * d.y(), a.psi + s * d.z()};
+  };
   for (int i = 0; i < params_.substeps; ++i) {
     const Eigen::Vector3d k1 = derivative(q, u_v, u_w);
     const Eigen::Vector3d k2 = derivative(shifted(q, k1, h / 2), u_v, u_w);

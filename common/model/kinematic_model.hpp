@@ -6,14 +6,9 @@
 
 #include <Eigen/Core>
 
-namespace curvetrack::model {
+#include "core/planar_pose.hpp"
 
-// Planar pose in the local ENU frame: x east [m], y north [m], psi heading from +x, CCW [rad].
-struct Pose {
-  double x = 0.0;
-  double y = 0.0;
-  double psi = 0.0;
-};
+namespace curvetrack::model {
 
 struct KinematicModelParams {
   // RK4 sub-steps per call of step(); the kinematics are smooth, so 1 is already accurate to
@@ -29,11 +24,11 @@ class KinematicModel {
   explicit KinematicModel(KinematicModelParams params = {});
 
   // Time derivative (xdot, ydot, psidot) at pose p under inputs (u_v, u_w).
-  static Eigen::Vector3d derivative(const Pose& p, double u_v, double u_w);
+  static Eigen::Vector3d derivative(const PlanarPose& p, double u_v, double u_w);
 
   // Advance p by dt [s] > 0 with (u_v, u_w) held. psi is kept continuous (not wrapped) so
   // the trajectory has no jumps; wrap where an angle error is needed.
-  Pose step(const Pose& p, double u_v, double u_w, double dt) const;
+  PlanarPose step(const PlanarPose& p, double u_v, double u_w, double dt) const;
 
  private:
   KinematicModelParams params_;

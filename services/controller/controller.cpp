@@ -329,7 +329,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   } else {
     ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
   }
-  const control::VehiclePose pose{m.x(), m.y(), heading};
+  const PlanarPose pose{m.x(), m.y(), heading};
   control::ControlContext ctx;
   ctx.vehicle = pose;
   ctx.vtp = ref.point;

@@ -89,9 +89,9 @@ FlightSpec flight_spec_from(const Options& o)
   const std::vector<double> start = o.has("start") ? o.numbers("start", 2) : std::vector<double>{30.0, 0.5};
   const path::PathPoint p0 = planner.current()->path.at(0.0);
   sim::InitialPose pose;
-  pose.x = p0.x - start[0] * std::sin(p0.psi);
-  pose.y = p0.y + start[0] * std::cos(p0.psi);
-  pose.psi = wrap_angle(p0.psi + start[1]);
+  pose.pose.x = p0.x - start[0] * std::sin(p0.psi);
+  pose.pose.y = p0.y + start[0] * std::cos(p0.psi);
+  pose.pose.psi = wrap_angle(p0.psi + start[1]);
   pose.airspeed = planner.current()->v_d;
   spec.sim.initial_poses = {pose};
   spec.perfect_state = o.text("state", "ekf") == "perfect";

@@ -19,18 +19,19 @@ KinematicVehicle::KinematicVehicle(KinematicVehicleConfig config)
     throw std::invalid_argument("heading_rate_lag and airspeed_lag must be finite and >= 0");
   const auto& t = config_.turbulence;
   if (t.sigma_u > 0 || t.sigma_v > 0 || t.sigma_w > 0) gust_.emplace(t, config_.gust_step, config_.seed);
-  reset(aircraft::Pose{});
+  reset(aircraft::ResetState{});
 }
 
-void KinematicVehicle::reset(const aircraft::Pose& pose)
+void KinematicVehicle::reset(const aircraft::ResetState& state)
 {
-  if (!(std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.z) && std::isfinite(pose.psi) &&
-        std::isfinite(pose.airspeed)))
+  const PlanarPose& pose = state.pose;
+  if (!(std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(state.z) && std::isfinite(pose.psi) &&
+        std::isfinite(state.airspeed)))
     throw std::invalid_argument("reset pose must be finite");
-  pose_ = model::Pose{pose.x, pose.y, pose.psi};
-  z_ = pose.z;
+  pose_ = pose;
+  z_ = state.z;
   time_ = 0.0;
-  u_v_ = v_ = pose.airspeed;
+  u_v_ = v_ = state.airspeed;
   u_w_ = r_ = 0.0;
   // A new gust realisation per episode, a pure function of (seed, reset count) as the fixed wing does.
   if (gust_) gust_->reset(config_.seed + 0x9E3779B97F4A7C15ull * resets_);

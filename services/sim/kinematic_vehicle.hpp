@@ -33,7 +33,7 @@ class KinematicVehicle : public aircraft::SimulatedVehicle {
  public:
   explicit KinematicVehicle(KinematicVehicleConfig config = {});
 
-  void reset(const aircraft::Pose& pose) override;
+  void reset(const aircraft::ResetState& state) override;
   void step(double u_v, double u_w, double dt) override;
   aircraft::TruthState truth() const override;
   void set_steady_wind(const Eigen::Vector3d& wind_enu) override { steady_wind_ = wind_enu; }
@@ -48,7 +48,7 @@ class KinematicVehicle : public aircraft::SimulatedVehicle {
   aircraft::CommandLimiter limiter_;
   std::optional<aircraft::DrydenGust> gust_;
   Eigen::Vector3d steady_wind_;
-  model::Pose pose_;
+  PlanarPose pose_;
   double z_ = 100.0;
   double time_ = 0.0;
   double u_v_ = 19.0, u_w_ = 0.0;  // the command flown over the last step (after the box)

@@ -87,16 +87,16 @@ Simulator::Simulator(SimParams params) : params_(std::move(params))
     v->gusts = v->model_gusts = params_.gusts;
     v->model = make_vehicle(i, v->gusts, 0);
     const InitialPose& ip = params_.initial_pose(i);
-    reset_vehicle(*v, aircraft::Pose{ip.x, ip.y, params_.altitude, ip.psi, ip.airspeed});
+    reset_vehicle(*v, aircraft::ResetState{ip.pose, params_.altitude, ip.airspeed});
     --v->counters.resets;  // the start is not a reset
     // Episode 0 is announced too, so a late controller learns t0 and the start pose.
     EpisodeStartData e;
     e.stamp_ns = 0;
     e.vehicle = v->name;
     e.kind = static_cast<std::uint8_t>(CommandKind::kResetPose);
-    e.x = ip.x;
-    e.y = ip.y;
-    e.psi = ip.psi;
+    e.x = ip.pose.x;
+    e.y = ip.pose.y;
+    e.psi = ip.pose.psi;
     v->initial_episode = e;
     vehicles_.push_back(std::move(v));
   }
@@ -234,7 +234,7 @@ std::string Simulator::submit(const SimCommandData& cmd, std::size_t topic_vehic
   return "";
 }
 
-void Simulator::reset_vehicle(Vehicle& v, const aircraft::Pose& pose)
+void Simulator::reset_vehicle(Vehicle& v, const aircraft::ResetState& state)
 {
   if (v.gusts != v.model_gusts || v.gust_seed != v.model_gust_seed) {
     v.model = make_vehicle(v.index, v.gusts, v.gust_seed);
@@ -242,7 +242,7 @@ void Simulator::reset_vehicle(Vehicle& v, const aircraft::Pose& pose)
     v.model_gust_seed = v.gust_seed;
   }
   v.model->set_steady_wind(v.steady_wind);
-  v.model->reset(pose);
+  v.model->reset(state);
   v.ground.crashed = false;  // a reset flies a crashed vehicle again (a new episode)
   v.crash_pending = false;
   const double t = static_cast<double>(time_ns()) * 1e-9;
@@ -277,8 +277,9 @@ void Simulator::apply(Vehicle& v, const SimCommandData& c, std::vector<VehicleOu
     v.gust_seed = c.seed;
     return;
   }
-  aircraft::Pose pose;
-  pose.z = params_.altitude;
+  aircraft::ResetState reset;
+  reset.z = params_.altitude;
+  PlanarPose& pose = reset.pose;
   EpisodeStartData e;
   e.stamp_ns = time_ns();
   e.vehicle = v.name;
@@ -292,18 +293,18 @@ void Simulator::apply(Vehicle& v, const SimCommandData& c, std::vector<VehicleOu
     pose.x = c.x;
     pose.y = c.y;
     pose.psi = c.psi;
-    pose.airspeed = c.airspeed > 0.0 ? c.airspeed : params_.initial_pose(v.index).airspeed;
+    reset.airspeed = c.airspeed > 0.0 ? c.airspeed : params_.initial_pose(v.index).airspeed;
   } else {
     const path::PathPoint vtp = v.path->at(c.s0);
     pose.x = vtp.x + std::cos(vtp.psi) * c.x_e - std::sin(vtp.psi) * c.y_e;
     pose.y = vtp.y + std::sin(vtp.psi) * c.x_e + std::cos(vtp.psi) * c.y_e;
     pose.psi = wrap_angle(vtp.psi + c.psi_e);
-    pose.airspeed = c.airspeed > 0.0 ? c.airspeed
-                    : v.path_v_d > 0.0 ? v.path_v_d
-                                       : params_.initial_pose(v.index).airspeed;
+    reset.airspeed = c.airspeed > 0.0   ? c.airspeed
+                     : v.path_v_d > 0.0 ? v.path_v_d
+                                        : params_.initial_pose(v.index).airspeed;
     e.path_id = v.path_id;
   }
-  reset_vehicle(v, pose);
+  reset_vehicle(v, reset);
   v.episode = c.episode;
   v.running = true;
   e.x = pose.x;

@@ -124,7 +124,7 @@ class Simulator {
   struct Vehicle;
   std::string validate(const SimCommandData& cmd, const Vehicle& v) const;
   void apply(Vehicle& v, const SimCommandData& cmd, std::vector<VehicleOutputs>& out);
-  void reset_vehicle(Vehicle& v, const aircraft::Pose& pose);
+  void reset_vehicle(Vehicle& v, const aircraft::ResetState& state);
   std::unique_ptr<aircraft::SimulatedVehicle> make_vehicle(std::size_t index, GustLevel gusts, std::uint32_t seed) const;
 
   SimParams params_;

@@ -65,9 +65,10 @@ config::Schema SimParams::schema()
   s.add_bool("wait_for_truth_reader", d.wait_for_truth_reader,
              "lockstep: before the first step also wait for a sim/truth reader (recorders, tests)");
   s.add_bool("publish_sensors", d.publish_sensors, "publish sensors/gnss, sensors/imu, sensors/airspeed");
-  s.add_double_list("initial_poses",
-                    {d.initial_poses[0].x, d.initial_poses[0].y, d.initial_poses[0].psi, d.initial_poses[0].airspeed},
-                    "m, m, rad, m/s", "start pose (x, y, psi, airspeed) for every vehicle, or 4 numbers per vehicle")
+  s.add_double_list(
+       "initial_poses",
+       {d.initial_poses[0].pose.x, d.initial_poses[0].pose.y, d.initial_poses[0].pose.psi, d.initial_poses[0].airspeed},
+       "m, m, rad, m/s", "start pose (x, y, psi, airspeed) for every vehicle, or 4 numbers per vehicle")
       .min_size(4);
   s.add_double("altitude", d.altitude, "m", "flight altitude (held by the fixed wing's autopilot)").range(0.0, 10000.0);
   s.add_double("box.v_min", d.box.v_min, "m/s", "actuator box: lowest airspeed command").greater_than(0.0);
@@ -152,7 +153,8 @@ SimParams SimParams::from(const config::ParameterSet& p)
   const std::vector<double>& poses = p.get_double_list("initial_poses");
   if (poses.size() % 4 != 0) throw p.error("initial_poses", "needs 4 numbers (x, y, psi, airspeed) per pose");
   r.initial_poses.clear();
-  for (std::size_t i = 0; i + 3 < poses.size(); i += 4) r.initial_poses.push_back({poses[i], poses[i + 1], poses[i + 2], poses[i + 3]});
+  for (std::size_t i = 0; i + 3 < poses.size(); i += 4)
+    r.initial_poses.push_back({{poses[i], poses[i + 1], poses[i + 2]}, poses[i + 3]});
   const std::size_t n_vehicles = r.vehicles.empty() ? 1 : r.vehicles.size();
   if (r.initial_poses.size() != 1 && r.initial_poses.size() != n_vehicles)
     throw p.error("initial_poses", "has " + std::to_string(r.initial_poses.size()) + " poses for " +
@@ -205,10 +207,10 @@ SimParams SimParams::from(const config::ParameterSet& p)
   r.map_radius = p.get_double("map_radius");
   r.max_wind = p.get_double("max_wind");
   r.summary_file = p.get_string("summary_file");
-  for (const InitialPose& pose : r.initial_poses) {
-    if (std::abs(pose.x) > r.map_radius || std::abs(pose.y) > r.map_radius)
+  for (const InitialPose& start : r.initial_poses) {
+    if (std::abs(start.pose.x) > r.map_radius || std::abs(start.pose.y) > r.map_radius)
       throw p.error("initial_poses", "a start pose lies outside map_radius");
-    if (!(pose.airspeed > 0.0)) throw p.error("initial_poses", "airspeed must be > 0");
+    if (!(start.airspeed > 0.0)) throw p.error("initial_poses", "airspeed must be > 0");
   }
   if (r.integration_step > r.dt && r.model == VehicleModel::kFixedWing)
     throw p.error("fixed_wing.integration_step", "must not exceed dt");

@@ -19,7 +19,8 @@ enum class VehicleModel { kKinematic, kFixedWing };
 enum class GustLevel : std::uint8_t { kNone = 0, kLight = 1, kModerate = 2 };
 
 struct InitialPose {
-  double x = 0.0, y = 0.0, psi = 0.0, airspeed = 19.0;
+  PlanarPose pose;
+  double airspeed = 19.0;  // [m/s]
 };
 
 struct SimParams {

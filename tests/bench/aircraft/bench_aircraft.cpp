@@ -18,7 +18,7 @@ static void BM_FixedWingStep(benchmark::State& state)
   for (auto _ : state) {
     v.step(19.0, 0.2 * std::sin(0.01 * static_cast<double>(i++)), 0.01);
     benchmark::DoNotOptimize(v.truth());
-    if (i % 60000 == 0) v.reset(aircraft::Pose{});
+    if (i % 60000 == 0) v.reset(aircraft::ResetState{});
   }
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(state.range(0) ? "light turbulence" : "calm");

@@ -49,7 +49,7 @@ TEST(Autopilot, CoordinatedTurnRateMatchesBankAngle)
 {
   FixedWingVehicle v;
   for (double bank_deg : {15.0, 30.0, -40.0}) {
-    v.reset(Pose{0, 0, 100, 0, 19.0});
+    v.reset(ResetState{{0, 0, 0}, 100, 19.0});
     AutopilotCommand cmd;
     cmd.airspeed = 19.0;
     cmd.altitude = 100.0;
@@ -77,14 +77,14 @@ TEST(Autopilot, CoordinatedTurnRateMatchesBankAngle)
 TEST(Autopilot, PositiveHeadingRateCommandTurnsCounterClockwise)
 {
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0.0, 19.0});
+  v.reset(ResetState{{0, 0, 0.0}, 100, 19.0});
   for (int i = 0; i < 200; ++i) v.step(19.0, 0.2, kDt);
   EXPECT_GT(v.truth().psi, 0.2);
   EXPECT_GT(v.truth().y, 1.0);
   EXPECT_GT(v.truth().yaw_rate, 0.15);
   EXPECT_LT(v.truth().roll, 0.0);  // left wing down
 
-  v.reset(Pose{0, 0, 100, M_PI / 2, 19.0});  // heading north
+  v.reset(ResetState{{0, 0, M_PI / 2}, 100, 19.0});  // heading north
   for (int i = 0; i < 200; ++i) v.step(19.0, -0.2, kDt);
   EXPECT_LT(v.truth().psi, M_PI / 2 - 0.2);
   EXPECT_GT(v.truth().x, 1.0);  // turned right, towards east
@@ -95,7 +95,7 @@ TEST(Autopilot, PositiveHeadingRateCommandTurnsCounterClockwise)
 TEST(Autopilot, HeadingRateStepSettlesWithinDocumentedBounds)
 {
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0, 19.0});
+  v.reset(ResetState{{0, 0, 0}, 100, 19.0});
   std::vector<double> rate;
   double max_altitude_error = 0, max_speed_error = 0;
   for (int i = 0; i < 1000; ++i) {
@@ -119,7 +119,7 @@ TEST(Autopilot, HeadingRateStepSettlesWithinDocumentedBounds)
 TEST(Autopilot, AirspeedStepSettlesWithinDocumentedBounds)
 {
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0, 19.0});
+  v.reset(ResetState{{0, 0, 0}, 100, 19.0});
   std::vector<double> speed;
   double max_altitude_error = 0;
   for (int i = 0; i < 1500; ++i) {
@@ -141,7 +141,7 @@ TEST(Autopilot, AirspeedStepSettlesWithinDocumentedBounds)
 TEST(Autopilot, BankLimitCapsTheTurnRate)
 {
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0, 19.0});
+  v.reset(ResetState{{0, 0, 0}, 100, 19.0});
   for (int i = 0; i < 1500; ++i) v.step(19.0, 0.6, kDt);  // needs 49 deg of bank at 19 m/s
   EXPECT_LE(std::abs(v.truth().roll), v.autopilot().params().bank_limit + 0.02);
   const double max_rate = 9.81 * std::tan(v.autopilot().params().bank_limit) / 19.0;
@@ -155,7 +155,7 @@ TEST(Autopilot, BankLimitCapsTheTurnRate)
 TEST(Autopilot, SlowestBoxCommandDoesNotStall)
 {
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0, 19.0});
+  v.reset(ResetState{{0, 0, 0}, 100, 19.0});
   double max_alpha = 0, max_altitude_error = 0;
   for (int i = 0; i < 2000; ++i) {
     v.step(14.0, 0.0, kDt);

@@ -59,7 +59,7 @@ TEST(Trim, OpenLoopTrimHoldsAltitudeAndSpeedFor10Seconds)
 {
   FixedWingVehicle v;
   for (double psi : {0.0, 1.0, -2.5}) {
-    v.reset(Pose{10.0, -20.0, 120.0, psi, 19.0});
+    v.reset(ResetState{{10.0, -20.0, psi}, 120.0, 19.0});
     const ControlSurfaces trim = v.reset_trim().surfaces;
     v.step_open_loop(trim, 10.0);
     const TruthState t = v.truth();
@@ -77,7 +77,7 @@ TEST(Trim, OpenLoopOffTrimElevatorDoesNotHoldAltitude)
 {
   // The test above can fail: a wrong trim drifts.
   FixedWingVehicle v;
-  v.reset(Pose{0, 0, 100, 0, 19.0});
+  v.reset(ResetState{{0, 0, 0}, 100, 19.0});
   ControlSurfaces off = v.reset_trim().surfaces;
   off.elevator += 0.05;
   v.step_open_loop(off, 10.0);

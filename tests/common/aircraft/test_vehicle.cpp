@@ -35,7 +35,7 @@ TEST(CommandLimiter, InvalidBoxThrows)
 TEST(FixedWingVehicle, ClippedCommandsReachTruth)
 {
   std::unique_ptr<SimulatedVehicle> v = std::make_unique<FixedWingVehicle>();
-  v->reset(Pose{0, 0, 100, 0, 19});
+  v->reset(ResetState{{0, 0, 0}, 100, 19});
   v->step(19.0, 0.0, 0.01);
   EXPECT_EQ(v->truth().clipped_commands, 0u);
   v->step(40.0, 2.0, 0.01);
@@ -49,7 +49,7 @@ TEST(FixedWingVehicle, ClippedCommandsReachTruth)
 TEST(FixedWingVehicle, ResetPutsItAtThePoseInTrim)
 {
   FixedWingVehicle v;
-  v.reset(Pose{50, -30, 80, 2.0, 22.0});
+  v.reset(ResetState{{50, -30, 2.0}, 80, 22.0});
   const TruthState t = v.truth();
   EXPECT_EQ(t.time, 0.0);
   EXPECT_NEAR(t.x, 50, 1e-12);
@@ -59,7 +59,7 @@ TEST(FixedWingVehicle, ResetPutsItAtThePoseInTrim)
   EXPECT_NEAR(t.airspeed, 22.0, 1e-9);
   EXPECT_NEAR(t.vx, 22.0 * std::cos(2.0), 1e-9);
   EXPECT_NEAR(t.vy, 22.0 * std::sin(2.0), 1e-9);
-  EXPECT_THROW(v.reset(Pose{NAN, 0, 0, 0, 19}), std::invalid_argument);
+  EXPECT_THROW(v.reset(ResetState{{NAN, 0, 0}, 0, 19}), std::invalid_argument);
 }
 
 TEST(FixedWingVehicle, StepSizeSubdivision)

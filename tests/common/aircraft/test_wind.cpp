@@ -101,7 +101,7 @@ TEST(Wind, SteadyWindAddsToGroundVelocity)
   FixedWingConfig c;
   c.steady_wind_enu = Eigen::Vector3d(3.0, -2.0, 0.0);
   FixedWingVehicle v(c);
-  v.reset(Pose{0, 0, 100, M_PI / 2, 19.0});  // heading north
+  v.reset(ResetState{{0, 0, M_PI / 2}, 100, 19.0});  // heading north
   for (int i = 0; i < 1000; ++i) v.step(19.0, 0.0, 0.01);
   const TruthState t = v.truth();
   EXPECT_NEAR(t.wind_x, 3.0, 1e-9);

@@ -40,12 +40,12 @@ TEST(ErrorDynamics, MatchesFiniteDifferencesOfTheKinematicModel)
     const double t0 = 10.0 * std::abs(uni(rng));
     const Eigen::Vector3d e(50.0 * uni(rng), 50.0 * uni(rng), 3.0 * uni(rng));
     const Eigen::Vector2d u(19.0 + 5.0 * uni(rng), 0.6 * uni(rng));
-    const VehiclePose start = pose_from_error(e, circle_vtp(kappa, v_d, t0));
-    const model::Pose p0{start.x, start.y, start.psi};
+    const PlanarPose start = pose_from_error(e, circle_vtp(kappa, v_d, t0));
+    const PlanarPose p0{start.x, start.y, start.psi};
     const double h = 1e-4;
-    const model::Pose pf = model.step(p0, u[0], u[1], h);
+    const PlanarPose pf = model.step(p0, u[0], u[1], h);
     // Backward: the kinematics are reversible with negated inputs.
-    const model::Pose pb = model.step(p0, -u[0], -u[1], h);
+    const PlanarPose pb = model.step(p0, -u[0], -u[1], h);
     const Eigen::Vector3d ef = frenet_error({pf.x, pf.y, pf.psi}, circle_vtp(kappa, v_d, t0 + h));
     const Eigen::Vector3d eb = frenet_error({pb.x, pb.y, pb.psi}, circle_vtp(kappa, v_d, t0 - h));
     Eigen::Vector3d fd = (ef - eb) / (2.0 * h);
@@ -67,7 +67,7 @@ TEST(ErrorDynamics, FrenetErrorAndPoseFromErrorAreInverse)
   // + y_e = left of the path: a pose 5 m to the left of a VTP heading north is at x = -5.
   path::PathPoint north;
   north.psi = kPi / 2;
-  const VehiclePose left = pose_from_error(Eigen::Vector3d(0.0, 5.0, 0.0), north);
+  const PlanarPose left = pose_from_error(Eigen::Vector3d(0.0, 5.0, 0.0), north);
   EXPECT_NEAR(left.x, -5.0, 1e-12);
   EXPECT_NEAR(left.y, 0.0, 1e-12);
 }

@@ -160,7 +160,7 @@ TEST(EkfOnSimData, AirHeadingOffsetMatchesTheSixDofModel)
 {
   aircraft::FixedWingVehicle plane;
   for (double u_w : {0.3, -0.3}) {
-    plane.reset(aircraft::Pose{0, 0, 100, 0, 19.0});
+    plane.reset(aircraft::ResetState{{0, 0, 0}, 100, 19.0});
     for (int i = 0; i < 1500; ++i) plane.step(19.0, u_w, 0.01);
     const auto t = plane.truth();
     const double course = std::atan2(t.vy, t.vx);
@@ -174,7 +174,7 @@ TEST(EkfOnSimData, AirHeadingOffsetMatchesTheSixDofModel)
 TEST(EkfOnSimData, CirclingThroughPlusMinusPiStaysAccurate)
 {
   aircraft::FixedWingVehicle plane;
-  plane.reset(aircraft::Pose{0, 0, 100, 3.0, 19.0});
+  plane.reset(aircraft::ResetState{{0, 0, 3.0}, 100, 19.0});
   UnbiasedSensors sensors(6);
   TrackingEkf ekf;
   double se = 0, max_psi_error = 0;

@@ -12,8 +12,8 @@ TEST(KinematicModel, Rk4FollowsTheExactArcUnderConstantInputs)
 {
   const KinematicModel m;
   const double v = 19.0, w = 0.4, dt = 0.02;
-  Pose p{1.0, -2.0, 0.3};
-  const Pose p0 = p;
+  PlanarPose p{1.0, -2.0, 0.3};
+  const PlanarPose p0 = p;
   const int steps = 3000;  // 60 s, several turns
   for (int k = 0; k < steps; ++k) p = m.step(p, v, w, dt);
   const double t = steps * dt;
@@ -28,11 +28,11 @@ TEST(KinematicModel, Rk4FollowsTheExactArcUnderConstantInputs)
 TEST(KinematicModel, StraightLineIsExactAndSubstepsAgree)
 {
   const KinematicModel one, four(KinematicModelParams{4});
-  const Pose a = one.step(Pose{0, 0, 0.5}, 20.0, 0.0, 0.1);
+  const PlanarPose a = one.step(PlanarPose{0, 0, 0.5}, 20.0, 0.0, 0.1);
   EXPECT_NEAR(a.x, 2.0 * std::cos(0.5), 1e-14);
   EXPECT_NEAR(a.y, 2.0 * std::sin(0.5), 1e-14);
-  const Pose b = one.step(Pose{0, 0, 0.5}, 20.0, 0.5, 1.0);
-  const Pose c = four.step(Pose{0, 0, 0.5}, 20.0, 0.5, 1.0);
+  const PlanarPose b = one.step(PlanarPose{0, 0, 0.5}, 20.0, 0.5, 1.0);
+  const PlanarPose c = four.step(PlanarPose{0, 0, 0.5}, 20.0, 0.5, 1.0);
   EXPECT_NEAR(b.x, c.x, 1e-3);
   EXPECT_GT(std::abs(b.x - c.x), 0.0);  // RK4 at a 1 s step is not exact: sub-steps change it
 }
@@ -40,8 +40,8 @@ TEST(KinematicModel, StraightLineIsExactAndSubstepsAgree)
 TEST(KinematicModel, RefusesBadSteps)
 {
   const KinematicModel m;
-  EXPECT_THROW(m.step(Pose{}, 19.0, 0.0, 0.0), std::invalid_argument);
-  EXPECT_THROW(m.step(Pose{}, 19.0, 0.0, NAN), std::invalid_argument);
+  EXPECT_THROW(m.step(PlanarPose{}, 19.0, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(m.step(PlanarPose{}, 19.0, 0.0, NAN), std::invalid_argument);
   EXPECT_THROW(KinematicModel(KinematicModelParams{0}), std::invalid_argument);
 }
 

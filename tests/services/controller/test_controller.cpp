@@ -105,9 +105,9 @@ FlightResult fly(controller::OnboardController& c, const Eigen::Vector3d& e0, do
 {
   const path::Path p = training_path();
   c.on_episode(episode(1, 0.0, s0));
-  const control::VehiclePose start = control::pose_from_error(e0, p.at(s0));
+  const PlanarPose start = control::pose_from_error(e0, p.at(s0));
   model::KinematicModel m;
-  model::Pose pose{start.x, start.y, start.psi};
+  PlanarPose pose{start.x, start.y, start.psi};
   FlightResult r;
   const InputBox box;
   for (int k = 0; k * dt < duration; ++k) {
@@ -378,9 +378,9 @@ TEST(OnboardController, IrlSamplesIntegrateTheCostAtTheControlRate)
   ASSERT_EQ(c.set_path(path_message()), "");
   c.on_episode(episode(1, 0.0, 300.0));
   const path::Path path = training_path();
-  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(10.0, -20.0, 0.5), path.at(300.0));
+  const PlanarPose start = control::pose_from_error(Eigen::Vector3d(10.0, -20.0, 0.5), path.at(300.0));
   model::KinematicModel model;
-  model::Pose pose{start.x, start.y, start.psi};
+  PlanarPose pose{start.x, start.y, start.psi};
   const double dt = 0.02;
   std::vector<msg::IrlSample> samples;
   std::vector<double> cost_rate, u_cost;
@@ -424,9 +424,9 @@ TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
   const Eigen::Vector3d e0(10.0, -20.0, 0.5);
   c.on_episode(episode(1, 0.0, s0));
   const path::Path path = training_path();
-  const control::VehiclePose start = control::pose_from_error(e0, path.at(s0));
+  const PlanarPose start = control::pose_from_error(e0, path.at(s0));
   model::KinematicModel model;
-  model::Pose pose{start.x, start.y, start.psi};
+  PlanarPose pose{start.x, start.y, start.psi};
   std::vector<msg::IrlSample> onboard;
   for (int k = 0; k * dt <= duration + 1e-9; ++k) {
     auto out = c.on_state(state(k * dt, pose.x, pose.y, pose.psi));
@@ -608,7 +608,7 @@ TEST(OnboardController, WithALagLeadTheLawFliesTheLedErrorAndTrackingReportsTheE
     ASSERT_EQ(each->set_path(path_message()), "");
     each->on_episode(episode(1, 0.0, 300.0));
   }
-  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(0.2, 0.5, 0.02), p.at(300.0));
+  const PlanarPose start = control::pose_from_error(Eigen::Vector3d(0.2, 0.5, 0.02), p.at(300.0));
   msg::VehicleState m = state(0.0, start.x, start.y, start.psi);
   m.psi_rate(rate);
   m.ground_speed(19.0);
@@ -648,7 +648,7 @@ std::pair<double, double> fly_lagged(controller::OnboardController& c, double ta
 {
   const path::Path p = training_path();
   c.on_episode(episode(1, 0.0, 200.0));
-  const control::VehiclePose start = control::pose_from_error(Eigen::Vector3d(0.0, 20.0, 0.3), p.at(200.0));
+  const PlanarPose start = control::pose_from_error(Eigen::Vector3d(0.0, 20.0, 0.3), p.at(200.0));
   double x = start.x, y = start.y, psi = start.psi, r = 0.0, v = 19.0;
   const double dt = 0.02;
   double sum = 0.0;

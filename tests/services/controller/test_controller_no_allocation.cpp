@@ -46,7 +46,7 @@ long allocations_in_flight(const controller::ControllerParams& params, int warm_
   EXPECT_EQ(c.set_path(path_message(pf)), "");
   model::KinematicModel vehicle;
   const path::PathPoint p0 = pf.path.at(0.0);
-  model::Pose pose{p0.x - 20.0 * std::sin(p0.psi), p0.y + 20.0 * std::cos(p0.psi), p0.psi + 0.4};
+  PlanarPose pose{p0.x - 20.0 * std::sin(p0.psi), p0.y + 20.0 * std::cos(p0.psi), p0.psi + 0.4};
   msg::VehicleState m;
   long before = 0;
   for (int k = 0; k < warm_up + steps; ++k) {

@@ -13,9 +13,9 @@ using curvetrack::sim::KinematicVehicleConfig;
 TEST(KinematicVehicle, IsTheKinematicModelExactlyWithoutWind)
 {
   KinematicVehicle v;
-  v.reset({10.0, -5.0, 100.0, 0.3, 19.0});
+  v.reset({{10.0, -5.0, 0.3}, 100.0, 19.0});
   curvetrack::model::KinematicModel model;
-  curvetrack::model::Pose p{10.0, -5.0, 0.3};
+  curvetrack::PlanarPose p{10.0, -5.0, 0.3};
   for (int k = 0; k < 500; ++k) {
     const double u_v = 18.0 + std::sin(0.01 * k), u_w = 0.2 * std::cos(0.02 * k);
     v.step(u_v, u_w, 0.02);
@@ -32,7 +32,7 @@ TEST(KinematicVehicle, IsTheKinematicModelExactlyWithoutWind)
 TEST(KinematicVehicle, FliesTheClosedFormCircle)
 {
   KinematicVehicle v;
-  v.reset({0.0, 0.0, 100.0, 0.0, 20.0});
+  v.reset({{0.0, 0.0, 0.0}, 100.0, 20.0});
   const double omega = 0.2, speed = 20.0, T = 5.0;
   for (int k = 0; k < 250; ++k) v.step(speed, omega, 0.02);
   const auto t = v.truth();
@@ -49,7 +49,7 @@ TEST(KinematicVehicle, SteadyWindDriftsTheVehicleOverGround)
   KinematicVehicleConfig c;
   c.steady_wind_enu = Eigen::Vector3d(2.0, -1.0, 0.0);
   KinematicVehicle v(c);
-  v.reset({0.0, 0.0, 100.0, M_PI / 2, 19.0});
+  v.reset({{0.0, 0.0, M_PI / 2}, 100.0, 19.0});
   for (int k = 0; k < 100; ++k) v.step(19.0, 0.0, 0.02);
   const auto t = v.truth();
   EXPECT_NEAR(t.x, 2.0 * 2.0, 1e-9);
@@ -67,7 +67,7 @@ TEST(KinematicVehicle, DrydenGustsAreSeededAndReproducible)
   KinematicVehicle a(c), b(c);
   c.seed = 6;
   KinematicVehicle other(c);
-  for (auto* v : {&a, &b, &other}) v->reset({0.0, 0.0, 100.0, 0.0, 19.0});
+  for (auto* v : {&a, &b, &other}) v->reset({{0.0, 0.0, 0.0}, 100.0, 19.0});
   double spread = 0.0;
   for (int k = 0; k < 500; ++k) {
     for (auto* v : {&a, &b, &other}) v->step(19.0, 0.05, 0.02);
@@ -89,7 +89,7 @@ TEST(KinematicVehicle, CommandsOutsideTheBoxAreClippedAndCounted)
   EXPECT_EQ(t.clipped_commands, 1u);
   v.step(20.0, 0.1, 0.02);
   EXPECT_EQ(v.truth().clipped_commands, 1u);
-  EXPECT_THROW(v.reset({NAN, 0.0, 100.0, 0.0, 19.0}), std::invalid_argument);
+  EXPECT_THROW(v.reset({{NAN, 0.0, 0.0}, 100.0, 19.0}), std::invalid_argument);
 }
 
 TEST(KinematicVehicle, LaggedRatesFollowTheCommandAsFirstOrderResponses)
@@ -98,7 +98,7 @@ TEST(KinematicVehicle, LaggedRatesFollowTheCommandAsFirstOrderResponses)
   c.heading_rate_lag = 0.4;
   c.airspeed_lag = 0.9;
   KinematicVehicle v(c);
-  v.reset({0.0, 0.0, 100.0, 0.0, 15.0});
+  v.reset({{0.0, 0.0, 0.0}, 100.0, 15.0});
   // A heading-rate step of 0.3 rad/s and an airspeed step to 17 m/s, held for one second.
   for (int k = 0; k < 50; ++k) v.step(17.0, 0.3, 0.02);
   auto t = v.truth();
@@ -112,7 +112,7 @@ TEST(KinematicVehicle, LaggedRatesFollowTheCommandAsFirstOrderResponses)
   EXPECT_NEAR(t.yaw_rate, 0.3, 1e-9);
   EXPECT_NEAR(t.airspeed, 17.0, 1e-9);
   // A reset starts from rest at the pose's airspeed.
-  v.reset({0.0, 0.0, 100.0, 0.0, 15.0});
+  v.reset({{0.0, 0.0, 0.0}, 100.0, 15.0});
   v.step(15.0, 0.3, 0.02);
   EXPECT_LT(v.truth().yaw_rate, 0.3 * 0.05);
   c.heading_rate_lag = -1.0;

@@ -36,7 +36,7 @@ TEST(SimParams, ReadsVehiclesSensorsAndWind)
   p.set("gnss.position.white_std", 0.8, o);
   const SimParams s = SimParams::from(p);
   ASSERT_EQ(s.vehicles, (std::vector<std::string>{"/uav1", "/uav2"}));
-  EXPECT_DOUBLE_EQ(s.initial_pose(1).x, 100.0);
+  EXPECT_DOUBLE_EQ(s.initial_pose(1).pose.x, 100.0);
   EXPECT_EQ(s.gusts, curvetrack::sim::GustLevel::kModerate);
   EXPECT_DOUBLE_EQ(s.steady_wind(1), -1.0);
   EXPECT_DOUBLE_EQ(s.gnss.rate, 10.0);

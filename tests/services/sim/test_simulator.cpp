@@ -282,7 +282,7 @@ TEST(Simulator, LightAirframeVariantHoldsTheHilSpeedRangeThePublishedOneCannot)
     p.mass = mass;
     p.airspeed_min = airspeed_min;
     p.design_airspeed = 15.0;
-    p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 15.0}};
+    p.initial_poses = {InitialPose{{0.0, 0.0, 0.0}, 15.0}};
     Simulator sim(p);
     curvetrack::aircraft::TruthState last;
     for (int k = 0; k < 1500; ++k) {  // 30 s
@@ -387,7 +387,7 @@ TEST(Simulator, CommandsOutsideWhatTheAirframeHoldsAreCountedNotClipped)
   // box (not clipped) but below what the airframe holds.
   SimParams p = params(VehicleModel::kFixedWing);
   p.box = curvetrack::InputBox{10.0, 18.0, 0.6};
-  p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 16.0}};
+  p.initial_poses = {InitialPose{{0.0, 0.0, 0.0}, 16.0}};
   Simulator sim(p);
   for (int k = 0; k < 10; ++k) {
     sim.begin_step();
@@ -419,7 +419,7 @@ TEST(Simulator, TheShippedHilAirframeHoldsEveryAirspeedOfTheHilBox)
                                         ps);
   SimParams p = SimParams::from(ps);
   p.vehicles = {"/uav1"};
-  p.initial_poses = {InitialPose{0.0, 0.0, 0.0, 15.0}};
+  p.initial_poses = {InitialPose{{0.0, 0.0, 0.0}, 15.0}};
   for (double command : {p.box.v_min, p.box.v_max}) {
     Simulator sim(p);
     double lowest = 1e9;
