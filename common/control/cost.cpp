@@ -38,6 +38,12 @@ double input_cost(const Eigen::Vector2d& u_tilde, const FeedbackBounds& bounds, 
   return u;
 }
 
+double heading_rate_cost(double heading_rate, double u_bar_w, double weight)
+{
+  const double d = heading_rate - u_bar_w;
+  return weight * d * d;
+}
+
 double input_cost_1d_quadrature(double u_tilde, double lam, double r, int panels)
 {
   // 5-point Gauss-Legendre per panel; the integrand 2 lam r atanh(s/lam) is smooth for |u| < lam.

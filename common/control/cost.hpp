@@ -28,6 +28,12 @@ double input_cost_1d(double u_tilde, double lam, double r);
 // U(u_tilde) = sum_j U_j with lam_j picked by the sign of u_tilde_j.
 double input_cost(const Eigen::Vector2d& u_tilde, const FeedbackBounds& bounds, const Eigen::Vector2d& r);
 
+// Beyond the paper (controller `heading_rate_cost`, docs/method.md "The heading gap"): a running
+// cost w (r - u_bar_w)^2 on the airframe's heading rate r as estimated, against the feed-forward's,
+// added to E in the IRL integrand. It prices what the airframe turns, not what is commanded (behind
+// the autopilot's lag the two differ), and vanishes on the path, where r = u_bar_w.
+double heading_rate_cost(double heading_rate, double u_bar_w, double weight);
+
 // The same integral 2 int_0^u lam r atanh(s/lam) ds by Gauss-Legendre quadrature (a check of
 // the closed form; slow). Requires |u| < lam.
 double input_cost_1d_quadrature(double u_tilde, double lam, double r, int panels = 64);

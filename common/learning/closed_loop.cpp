@@ -28,6 +28,7 @@ void EpisodeSettings::validate() const
     require(std::abs(steps - std::round(steps)) < 1e-6 && std::round(steps) >= 1, "sample_interval must be a positive multiple of dt");
   }
   require(sample_spacing >= 0.0 && std::isfinite(sample_spacing), "sample_spacing must be >= 0");
+  require(heading_rate_cost >= 0.0 && std::isfinite(heading_rate_cost), "heading_rate_cost must be finite and >= 0");
   if (const std::string why = cost.validation_error(); !why.empty()) throw std::invalid_argument("episode: " + why);
   feedforward.validate();
 }
@@ -69,6 +70,10 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
 
   double t = 0.0;
   double airspeed = st.v_d;  // what the vehicle flies: the last command (no lag in (46))
+  double heading_rate = 0.0;  // the heading rate it arrives at a step with: the last command
+  auto rate_cost = [&](double rate, double u_bar_w) {
+    return st.heading_rate_cost > 0.0 ? control::heading_rate_cost(rate, u_bar_w, st.heading_rate_cost) : 0.0;
+  };
   for (long k = 0; k < steps; ++k) {
     t = k * st.dt;
     vtp = vtp_at(t, at_end);
@@ -86,7 +91,7 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     const Eigen::Vector3d e = cmd.error;
     const control::FeedbackBounds bounds = control::feedback_bounds(cmd.u_bar, controller.box());
     const double U = control::input_cost(cmd.u_tilde, bounds, st.cost.r);
-    const double E0 = control::state_cost(e, st.cost.Q);
+    const double E0 = control::state_cost(e, st.cost.Q) + rate_cost(heading_rate, cmd.u_bar.y());
     // The interval ending at this step closes with this step's error, as the controller's does.
     sample_step(k, e, E0, U);
     if (std::abs(e.x()) > st.cut_radius || std::abs(e.y()) > st.cut_radius) {
@@ -102,7 +107,12 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
     bool end_flag = false;
     const path::PathPoint vtp_next = vtp_at(t + st.dt, end_flag);
     const Eigen::Vector3d e_next = control::frenet_error({next.x, next.y, next.psi}, vtp_next);
-    const double E1 = control::state_cost(e_next, st.cost.Q);
+    double E1 = control::state_cost(e_next, st.cost.Q);
+    if (st.heading_rate_cost > 0.0) {
+      const Eigen::Vector2d u_bar_next =
+          control::feedforward(st.feedforward, path_, vtp_next, st.v_d, Eigen::Vector2d::Zero(), controller.box());
+      E1 += rate_cost(cmd.u_w, u_bar_next.y());
+    }
     const double step_cost = 0.5 * (E0 + E1) * st.dt + U * st.dt;
     if (t < st.cost_horizon) out.cost += step_cost * std::min(1.0, (st.cost_horizon - t) / st.dt);
 
@@ -110,13 +120,19 @@ EpisodeResult EpisodeRunner::run(control::Controller& controller, const EpisodeS
       out.rows.push_back({t, pose.x, pose.y, wrap_angle(pose.psi), vtp.s, vtp.x, vtp.y, vtp.psi, vtp.kappa, e.x(),
                           e.y(), e.z(), cmd.u_v, cmd.u_w, E0 + U});
     pose = next;
+    heading_rate = cmd.u_w;
     t += st.dt;
   }
   out.duration = out.cut ? t : steps * st.dt;
   bool dummy = false;
   out.final_error = control::frenet_error({pose.x, pose.y, pose.psi}, vtp_at(out.duration, dummy));
   // The interval that ends with the run closes on the final error (no command follows it).
-  if (!out.cut) sample_step(steps, out.final_error, control::state_cost(out.final_error, st.cost.Q), 0.0);
+  if (!out.cut) {
+    const Eigen::Vector2d u_bar_end = control::feedforward(st.feedforward, path_, vtp_at(out.duration, dummy), st.v_d,
+                                                           Eigen::Vector2d::Zero(), controller.box());
+    sample_step(steps, out.final_error,
+                control::state_cost(out.final_error, st.cost.Q) + rate_cost(heading_rate, u_bar_end.y()), 0.0);
+  }
   return out;
 }
 

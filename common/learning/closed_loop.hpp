@@ -23,6 +23,9 @@ struct EpisodeSettings {
   double s0 = 0.0;                        // VTP arc length at t = 0 [m]
   Eigen::Vector3d e0 = Eigen::Vector3d::Zero();  // initial Frenet error at the VTP
   control::CostWeights cost;              // for the cost column, J and rho
+  // E += w (r - u_bar_w)^2 in J and rho, r the heading rate the vehicle arrives with (here the last
+  // command): the controller's `heading_rate_cost` on its kinematic twin (control/cost.hpp); 0 = none
+  double heading_rate_cost = 0.0;
   control::FeedforwardParams feedforward;                         // the controllers' common u_bar (paper by default)
   double cost_horizon = std::numeric_limits<double>::infinity();  // J integrates over [0, min(horizon, end)]
   double cut_radius = std::numeric_limits<double>::infinity();    // stop when |x_e| or |y_e| exceeds it

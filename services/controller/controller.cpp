@@ -370,7 +370,9 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   const double E_report = control::state_cost(cmd.error, tracking_cost_.Q);
   const double U_report = control::input_cost(cmd.u_tilde, bounds, tracking_cost_.r);
   const bool learning = params_.kind == control::ControllerKind::kIrl && policy_;
-  const double E = learning ? control::state_cost(law_error, policy_->cost.Q) : E_report;
+  double E = learning ? control::state_cost(law_error, policy_->cost.Q) : E_report;
+  if (learning && params_.heading_rate_cost > 0.0)
+    E += control::heading_rate_cost(known(m.psi_rate()), cmd.u_bar.y(), params_.heading_rate_cost);
   const double U = learning ? control::input_cost(cmd.u_tilde, bounds, policy_->cost.r) : U_report;
 
   msg::ControlCommand& c = out.command;

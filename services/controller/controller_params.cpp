@@ -69,6 +69,11 @@ config::Schema ControllerParams::schema()
                "the estimated heading rate and ground velocity (beyond the paper, control/lag_lead.hpp); 0 = the "
                "paper's error")
       .range(0.0, 2.0);
+  s.add_double("heading_rate_cost", d.heading_rate_cost, "s^2",
+               "irl samples: weight w of a running cost w (r - u_bar_w)^2 on the estimated heading rate's deviation "
+               "from the feed-forward, added to the state cost the IRL samples integrate (beyond the paper, "
+               "control/cost.hpp); 0 = the paper's cost")
+      .range(0.0, 1.0e4);
   s.add_double("max_step_gap", d.max_step_gap, "s", "a gap between states longer than this drops the open IRL interval")
       .range(0.001, 60.0);
   return s;
@@ -113,6 +118,7 @@ ControllerParams ControllerParams::from(const config::ParameterSet& p)
   c.heading_source = p.get_string("heading_source");
   c.max_step_gap = p.get_double("max_step_gap");
   c.lag_lead = p.get_double("lag_lead");
+  c.heading_rate_cost = p.get_double("heading_rate_cost");
   c.vtp = p.get_string("vtp") == "progress" ? TargetMode::kProgress : TargetMode::kTime;
   c.progress_target.gain = p.get_double("vtp_progress_gain");
   if (!c.policy_file.empty() && c.kind != control::ControllerKind::kIrl)

@@ -38,6 +38,8 @@ struct ControllerParams {
   std::string heading_source = "heading";  // heading | course: the angle the error uses (docs/algorithm.md §10)
   double max_step_gap = 0.2;          // a state gap longer than this drops the open IRL interval [s]
   double lag_lead = 0.0;  // the law's error led this far over the heading-rate lag [s] (control/lag_lead.hpp)
+  // irl samples: E += w (r - u_bar_w)^2 on the estimated heading rate r (control/cost.hpp); 0 = the paper's E
+  double heading_rate_cost = 0.0;
   // time: the paper's VTP s = s0 + v_d t; progress: beyond the paper, path/progress_target.hpp.
   TargetMode vtp = TargetMode::kTime;
   path::ProgressTargetParams progress_target;  // vtp progress: gain k [1/s], rate_max [m/s]

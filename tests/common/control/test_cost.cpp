@@ -59,5 +59,13 @@ TEST(StateCost, IsTheQuadraticForm)
   EXPECT_TRUE(CostWeights{}.validation_error().empty());
 }
 
+TEST(HeadingRateCost, PricesTheRatesDeviationFromTheFeedforwardAndVanishesOnIt)
+{
+  EXPECT_DOUBLE_EQ(heading_rate_cost(0.3, 0.1, 2.0), 2.0 * 0.2 * 0.2);
+  EXPECT_DOUBLE_EQ(heading_rate_cost(-0.1, 0.1, 2.0), heading_rate_cost(0.3, 0.1, 2.0));  // symmetric about u_bar_w
+  EXPECT_DOUBLE_EQ(heading_rate_cost(0.25, 0.25, 50.0), 0.0);  // turning with the path costs nothing
+  EXPECT_DOUBLE_EQ(heading_rate_cost(0.5, 0.0, 0.0), 0.0);     // weight 0: the paper's cost
+}
+
 }  // namespace
 }  // namespace curvetrack::control

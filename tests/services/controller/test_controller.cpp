@@ -412,14 +412,17 @@ TEST(OnboardController, IrlSamplesIntegrateTheCostAtTheControlRate)
   (void)manual;
 }
 
-TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
+// The controller (DDS samples) and the offline trainer (learning/closed_loop.cpp) integrate rho with
+// the same class; flown on the same kinematic episode, they must give the same samples. The state
+// carries the heading rate the kinematic vehicle arrives with (the last command), which is what the
+// trainer prices with heading_rate_cost. Returns the onboard samples.
+std::vector<msg::IrlSample> expect_onboard_samples_are_the_trainers(double heading_rate_cost)
 {
-  // The controller (DDS samples) and the offline trainer (learning/closed_loop.cpp) integrate rho with
-  // the same class; flown on the same kinematic episode, they must give the same samples.
   controller::ControllerParams p = params();
   p.sample_interval = 0.1;
+  p.heading_rate_cost = heading_rate_cost;
   controller::OnboardController c(p);
-  ASSERT_EQ(c.set_path(path_message()), "");
+  EXPECT_EQ(c.set_path(path_message()), "");
   const double s0 = 300.0, dt = 0.02, duration = 4.0;
   const Eigen::Vector3d e0(10.0, -20.0, 0.5);
   c.on_episode(episode(1, 0.0, s0));
@@ -428,11 +431,16 @@ TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
   model::KinematicModel model;
   PlanarPose pose{start.x, start.y, start.psi};
   std::vector<msg::IrlSample> onboard;
+  double heading_rate = 0.0;
   for (int k = 0; k * dt <= duration + 1e-9; ++k) {
-    auto out = c.on_state(state(k * dt, pose.x, pose.y, pose.psi));
-    ASSERT_TRUE(out.has_value());
+    msg::VehicleState m = state(k * dt, pose.x, pose.y, pose.psi);
+    m.psi_rate(heading_rate);
+    auto out = c.on_state(m);
+    EXPECT_TRUE(out.has_value());
+    if (!out) return onboard;
     if (out->sample) onboard.push_back(*out->sample);
     pose = model.step(pose, out->command.u_v(), out->command.u_w(), dt);
+    heading_rate = out->command.u_w();
   }
 
   control::CriticPolicy cp;
@@ -448,11 +456,13 @@ TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
   st.s0 = s0;
   st.e0 = e0;
   st.cost = cp.cost;
+  st.heading_rate_cost = heading_rate_cost;
   st.sample_interval = 0.1;
   const learning::EpisodeResult offline = learning::EpisodeRunner(path).run(law, st);
 
-  ASSERT_EQ(onboard.size(), 40u);  // 4 s, T = 0.1 s back to back
-  ASSERT_EQ(offline.samples.size(), onboard.size());
+  EXPECT_EQ(onboard.size(), 40u);  // 4 s, T = 0.1 s back to back
+  EXPECT_EQ(offline.samples.size(), onboard.size());
+  if (offline.samples.size() != onboard.size()) return onboard;
   for (std::size_t i = 0; i < onboard.size(); ++i) {
     const learning::IrlSample& o = offline.samples[i];
     EXPECT_NEAR(onboard[i].rho(), o.rho, 1e-9 * (1.0 + std::abs(o.rho))) << i;
@@ -462,6 +472,28 @@ TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
       EXPECT_NEAR(onboard[i].e_end()[j], o.e_end[j], 1e-9) << i << " " << j;
     }
   }
+  return onboard;
+}
+
+TEST(OnboardController, IrlSamplesAreTheOfflineTrainersOnTheSameFlight)
+{
+  expect_onboard_samples_are_the_trainers(0.0);
+}
+
+TEST(OnboardController, AHeadingRateCostAddsToRhoAsTheOfflineTrainersDoes)
+{
+  const std::vector<msg::IrlSample> paper = expect_onboard_samples_are_the_trainers(0.0);
+  const std::vector<msg::IrlSample> priced = expect_onboard_samples_are_the_trainers(5.0);
+  ASSERT_EQ(priced.size(), paper.size());
+  // The same flight (the term is in rho only, not in the law), so the same errors; rho grows by the
+  // priced deviation of the rate from the feed-forward while the vehicle turns onto the path.
+  int grown = 0;
+  for (std::size_t i = 0; i < paper.size(); ++i) {
+    for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(priced[i].e_end()[j], paper[i].e_end()[j]) << i;
+    EXPECT_GE(priced[i].rho(), paper[i].rho() - 1e-12) << i;
+    if (priced[i].rho() > paper[i].rho() * 1.01) ++grown;
+  }
+  EXPECT_GE(grown, 5);
 }
 
 TEST(OnboardController, PolicySwitchDropsTheOpenInterval)
