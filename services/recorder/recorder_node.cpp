@@ -59,10 +59,7 @@ std::uint64_t non_negative(int64_t ns) { return ns > 0 ? static_cast<std::uint64
 }  // namespace
 
 RecorderNode::RecorderNode(dds::Node& node, const RecorderParams& params, std::ostream& log)
-    : node_(node),
-      params_(params),
-      log_(log),
-      filter_(params.namespaces, params.allow, params.deny)
+    : node_(node), params_(params), log_(log), filter_(params.topics.filter())
 {
   if (params_.output.empty()) params_.output = default_output_name();
   writer_ = std::make_unique<RecordingWriter>(params_.output, writer_options(params_),

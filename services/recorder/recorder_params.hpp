@@ -8,14 +8,13 @@
 #include "config/command_line.hpp"
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
+#include "recorder/topic_selection.hpp"
 
 namespace curvetrack::recorder {
 
 struct RecorderParams {
   std::string output;                   // "" -> recording-YYYYmmdd-HHMMSS.mcap
-  std::vector<std::string> namespaces;  // {} = all
-  std::vector<std::string> allow;       // {} = all
-  std::vector<std::string> deny;
+  TopicSelection topics;                // which topics ({} lists: all)
   std::int64_t chunk_size = 1 << 20;    // [B]
   double max_chunk_duration = 1.0;      // [s] an open chunk is written out at least this often
   std::int64_t reader_depth = 1000;     // keep_last depth of the recorder's readers
@@ -29,9 +28,7 @@ struct RecorderParams {
 struct RecorderFlags {
   std::string output;
   std::string recover;  // --recover FILE: rewrite FILE as an indexed file and exit
-  std::string namespaces;
-  std::string allow;
-  std::string deny;
+  TopicSelectionFlags topics;
   std::string schema_encoding;
   config::CommandLine command_line();
   // Applies the given flags to params; throws InputError for a bad list entry or encoding.

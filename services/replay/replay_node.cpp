@@ -33,7 +33,7 @@ int run_replay(dds::Node& node, const ReplayParams& params, std::ostream& log)
   // Refuse a damaged file before publishing anything (throws FormatError with the offset).
   const std::uint64_t total = mcap::verify(params.file);
   mcap::IndexedReader reader(params.file);
-  const recorder::TopicFilter filter(params.namespaces, params.allow, params.deny);
+  const recorder::TopicFilter filter = params.topics.filter();
   const std::vector<ReplayChannel> channels = plan_channels(reader.summary(), filter);
 
   std::map<std::uint16_t, Output> outputs;

@@ -15,9 +15,7 @@ config::Schema ReplayParams::schema()
                    "possible; payloads go out byte for byte with the recorded type and QoS.");
   s.add_double("rate", d.rate, "1", "speed factor: 1 = original timing, 2 = twice as fast, 0 = as fast as possible")
       .min(0.0);
-  s.add_string_list("namespaces", {}, "replay only topics under these namespaces ('/' = root-level topics); [] = all");
-  s.add_string_list("allow", {}, "replay only topics matching one of these patterns (* and ?); [] = all");
-  s.add_string_list("deny", {}, "never replay topics matching these patterns");
+  recorder::TopicSelection::add_keys(s, "replay");
   s.add_int("wait_subscribers", d.wait_subscribers, "1",
             "before starting, wait until every replayed topic has this many subscribers")
       .range(0, 1000);
@@ -30,17 +28,10 @@ ReplayParams ReplayParams::from(const config::ParameterSet& p)
 {
   ReplayParams r;
   r.rate = p.get_double("rate");
-  r.namespaces = p.get_string_list("namespaces");
-  r.allow = p.get_string_list("allow");
-  r.deny = p.get_string_list("deny");
+  r.topics = recorder::TopicSelection::from(p);
   r.wait_subscribers = p.get_int("wait_subscribers");
   r.wait_timeout = p.get_double("wait_timeout");
   r.stay = p.get_bool("stay");
-  try {
-    recorder::TopicFilter(r.namespaces, r.allow, r.deny);
-  } catch (const recorder::TopicFilterError& e) {
-    throw p.error(e.list(), e.what());
-  }
   return r;
 }
 
@@ -50,9 +41,7 @@ config::CommandLine ReplayFlags::command_line()
   cl.allow_positional("FILE", "the MCAP recording to replay", &positional, 1, 1);
   cl.add_option("--rate", "X", "speed factor (1: original timing; 0: as fast as possible)", &rate);
   cl.add_switch("--fast", "as fast as possible (same as --rate 0)", &fast);
-  cl.add_option("--namespaces", "NS,NS", "replay only these namespaces ('/' = root-level topics)", &namespaces);
-  cl.add_option("--allow", "PATTERN,PATTERN", "replay only matching topics", &allow);
-  cl.add_option("--deny", "PATTERN,PATTERN", "never replay matching topics", &deny);
+  topics.add_to(cl, "replay", "", "");
   cl.add_option("--wait-subscribers", "N", "start once every topic has N subscribers", &wait_subscribers);
   cl.add_switch("--stay", "keep the publishers alive after the last message, until SIGINT", &stay);
   return cl;
@@ -87,14 +76,7 @@ void ReplayFlags::apply(ReplayParams& params) const
     }
   }
   if (stay) params.stay = true;
-  if (!namespaces.empty()) params.namespaces = recorder::split_list(namespaces);
-  if (!allow.empty()) params.allow = recorder::split_list(allow);
-  if (!deny.empty()) params.deny = recorder::split_list(deny);
-  try {
-    recorder::TopicFilter(params.namespaces, params.allow, params.deny);
-  } catch (const recorder::TopicFilterError& e) {
-    throw InputError(where, "--" + e.list(), 0, e.what());
-  }
+  topics.apply(params.topics);
 }
 
 }  // namespace curvetrack::replay

@@ -8,15 +8,14 @@
 #include "config/command_line.hpp"
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
+#include "recorder/topic_selection.hpp"
 
 namespace curvetrack::replay {
 
 struct ReplayParams {
   std::string file;
   double rate = 1.0;                    // 1: original timing; 0: as fast as possible
-  std::vector<std::string> namespaces;  // topic filters, as the recorder's
-  std::vector<std::string> allow;
-  std::vector<std::string> deny;
+  recorder::TopicSelection topics;      // which topics, as the recorder's
   std::int64_t wait_subscribers = 0;    // start once every topic has this many subscribers
   double wait_timeout = 10.0;           // [s] for wait_subscribers
   bool stay = false;                    // keep the publishers (latched topics) until SIGINT
@@ -29,9 +28,7 @@ struct ReplayFlags {
   std::vector<std::string> positional;  // FILE
   std::string rate;
   bool fast = false;
-  std::string namespaces;
-  std::string allow;
-  std::string deny;
+  recorder::TopicSelectionFlags topics;
   std::string wait_subscribers;
   bool stay = false;
   config::CommandLine command_line();

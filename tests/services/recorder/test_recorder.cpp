@@ -266,7 +266,7 @@ TEST(RecorderParams, FlagsOverrideAndBadListsAreInputErrors)
   RecorderParams p = RecorderParams::from(args.values);
   flags.apply(p);
   EXPECT_EQ(p.output, "x.mcap");
-  EXPECT_EQ(p.deny, (std::vector<std::string>{"*/imu", "*/gnss"}));
+  EXPECT_EQ(p.topics.deny, (std::vector<std::string>{"*/imu", "*/gnss"}));
   EXPECT_EQ(p.chunk_size, 8192);
   RecorderFlags bad;
   config::parse({"--namespaces", "/ok,/9bad"}, RecorderParams::schema(), bad.command_line());

@@ -94,7 +94,7 @@ TEST(ReplayParams, FlagsAndTheirErrors)
   EXPECT_EQ(parsed({"f.mcap", "--rate", "2.5"}).rate, 2.5);
   EXPECT_EQ(parsed({"f.mcap", "--fast"}).rate, 0.0);
   EXPECT_EQ(parsed({"f.mcap", "--wait-subscribers", "2"}).wait_subscribers, 2);
-  EXPECT_EQ(parsed({"f.mcap", "--allow", "/a/*,/b"}).allow, (std::vector<std::string>{"/a/*", "/b"}));
+  EXPECT_EQ(parsed({"f.mcap", "--allow", "/a/*,/b"}).topics.allow, (std::vector<std::string>{"/a/*", "/b"}));
   EXPECT_EQ(parsed({"f.mcap"}).file, "f.mcap");
   EXPECT_THROW(parsed({}), InputError);
   EXPECT_THROW(parsed({"a.mcap", "b.mcap"}), InputError);
