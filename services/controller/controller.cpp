@@ -224,14 +224,9 @@ void OnboardController::close_interval(bool count_drop)
   if (sampler_.abandon(false) && count_drop) ++counters_.dropped_intervals;
 }
 
-std::optional<StepOutput> OnboardController::on_state(const msg::VehicleState& m)
+std::optional<StepOutput> OnboardController::on_state(const estimation::VehicleEstimate& state)
 {
-  // Checked before anything keeps it (the newest state without a path is kept for later).
-  if (const std::string why = time::idl_stamp_problem(m.header().stamp()); !why.empty()) {
-    reject(counters_.rejected_states, "header.stamp", why);
-    return std::nullopt;
-  }
-  return step(m, false);
+  return step(state, false);
 }
 
 std::optional<StepOutput> OnboardController::recompute()
@@ -243,10 +238,9 @@ std::optional<StepOutput> OnboardController::recompute()
 std::optional<StepOutput> OnboardController::answer_unanswered(std::optional<std::int64_t> now_ns)
 {
   if (!path_ || !unanswered_) return std::nullopt;
-  const msg::VehicleState m = *unanswered_;
+  const estimation::VehicleEstimate m = *unanswered_;
   unanswered_.reset();
-  if (now_ns && *now_ns - time::from_idl(m.header().stamp()) > time::seconds_to_nanoseconds(params_.state_timeout))
-    return std::nullopt;
+  if (now_ns && *now_ns - m.stamp_ns > time::seconds_to_nanoseconds(params_.state_timeout)) return std::nullopt;
   return step(m, false);
 }
 
@@ -274,21 +268,20 @@ std::optional<msg::ControlCommand> OnboardController::safe_command(std::int64_t 
   return make_safe(now_ns);
 }
 
-std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bool recomputing)
+std::optional<StepOutput> OnboardController::step(const estimation::VehicleEstimate& m, bool recomputing)
 {
   if (!path_) {
     ++counters_.states_without_path;
-    if (!unanswered_ || time::from_idl(m.header().stamp()) > time::from_idl(unanswered_->header().stamp()))
-      unanswered_ = m;
+    if (!unanswered_ || m.stamp_ns > unanswered_->stamp_ns) unanswered_ = m;
     return std::nullopt;
   }
-  const double heading = params_.heading_source == "course" ? m.course() : m.psi();
-  if (!finite(m.x()) || !finite(m.y()) || !finite(heading)) {
+  const double heading = params_.heading_source == "course" ? m.course : m.pose.psi;
+  if (!finite(m.pose.x) || !finite(m.pose.y) || !finite(heading)) {
     reject(counters_.rejected_states, params_.heading_source == "course" ? "x, y or course" : "x, y or psi",
            "not finite");
     return std::nullopt;
   }
-  const std::int64_t t_ns = time::from_idl(m.header().stamp());
+  const std::int64_t t_ns = m.stamp_ns;
   if (!recomputing && have_state_ && t_ns <= last_stamp_ns_) {
     ++counters_.old_states;
     return std::nullopt;
@@ -297,17 +290,17 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
     ++counters_.old_states;
     return std::nullopt;
   }
-  // VehicleState.status INITIALIZING (no fix yet: zeros) or FAILED. Such a state must not
-  // anchor the VTP or enter an IRL sample; it is answered with the safe command, stamped for it,
-  // so a lockstep sim keeps stepping while the estimator starts.
-  namespace Status = msg::VehicleState_Constants;
-  if (m.status() == Status::STATUS_INITIALIZING || m.status() == Status::STATUS_FAILED) {
+  // Status initializing (no fix yet: zeros) or failed. Such a state must not anchor the VTP or
+  // enter an IRL sample; it is answered with the safe command, stamped for it, so a lockstep sim
+  // keeps stepping while the estimator starts.
+  using estimation::EstimateStatus;
+  if (m.status == EstimateStatus::kInitializing || m.status == EstimateStatus::kFailed) {
     ++counters_.unusable_states;
     last_stamp_ns_ = t_ns;
     close_interval(true);
     StepOutput out;
     // Labelled apart from the stale-state "safe" command: this one is expected at start-up.
-    out.command = make_safe(t_ns, m.status() == Status::STATUS_INITIALIZING ? "initializing" : "failed");
+    out.command = make_safe(t_ns, m.status == EstimateStatus::kInitializing ? "initializing" : "failed");
     out.has_tracking = false;
     return out;
   }
@@ -315,36 +308,37 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   last_stamp_ns_ = t_ns;
   have_state_ = true;
   safe_mode_ = false;
-  if (!vtp_) restart_vtp(path_->nearest(m.x(), m.y()), t_ns);
+  if (!vtp_) restart_vtp(path_->nearest(m.pose.x, m.pose.y), t_ns);
 
   // The estimator's wind, ground velocity and airspeed (non-finite: unknown, as zeros).
   auto known = [](double v) { return std::isfinite(v) ? v : 0.0; };
   const Eigen::Vector2d ground_velocity =
-      known(m.ground_speed()) * Eigen::Vector2d(std::cos(known(m.course())), std::sin(known(m.course())));
+      known(m.ground_speed) * Eigen::Vector2d(std::cos(known(m.course)), std::sin(known(m.course)));
   path::VtpState ref;
   if (progress_) {
-    ref = progress_->advance(seconds(std::max<std::int64_t>(t_ns - progress_stamp_ns_, 0)), {m.x(), m.y()},
+    ref = progress_->advance(seconds(std::max<std::int64_t>(t_ns - progress_stamp_ns_, 0)), {m.pose.x, m.pose.y},
                              ground_velocity);
     progress_stamp_ns_ = std::max(progress_stamp_ns_, t_ns);
   } else {
     ref = vtp_->at(seconds(t_ns - vtp_t0_ns_));
   }
-  const PlanarPose pose{m.x(), m.y(), heading};
+  const PlanarPose pose{m.pose.x, m.pose.y, heading};
   control::ControlContext ctx;
   ctx.vehicle = pose;
   ctx.vtp = ref.point;
   ctx.v_d = v_d_;
   ctx.path = &*path_;
-  ctx.wind = Eigen::Vector2d(known(m.wind_x()), known(m.wind_y()));
+  ctx.wind = Eigen::Vector2d(known(m.wind.x()), known(m.wind.y()));
   ctx.ground_velocity = ground_velocity;
-  ctx.airspeed = known(m.v());
+  ctx.airspeed = known(m.v);
   ctx.u_bar = control::feedforward(params_.feedforward, *path_, ref.point, v_d_, ctx.wind, box_);
   if (params_.lag_lead > 0.0) {  // the law flies the led error; tracking reports the error as it is
-    const control::LedMotion led = control::lead_motion(pose, ground_velocity, m.psi_rate(), params_.lag_lead);
+    const control::LedMotion led = control::lead_motion(pose, ground_velocity, m.psi_rate, params_.lag_lead);
     ctx.vehicle = led.pose;
     ctx.ground_velocity = led.ground_velocity;
-    ctx.vtp = progress_ ? path_->at(ref.point.s + progress_->rate({m.x(), m.y()}, ground_velocity) * params_.lag_lead)
-                        : vtp_->at(seconds(t_ns - vtp_t0_ns_) + params_.lag_lead).point;
+    ctx.vtp = progress_
+                  ? path_->at(ref.point.s + progress_->rate({m.pose.x, m.pose.y}, ground_velocity) * params_.lag_lead)
+                  : vtp_->at(seconds(t_ns - vtp_t0_ns_) + params_.lag_lead).point;
   }
   control::ControlCommand cmd = law_->compute(ctx);
   // What the law saw (the led error, with lag_lead) is what its IRL samples describe.
@@ -372,7 +366,7 @@ std::optional<StepOutput> OnboardController::step(const msg::VehicleState& m, bo
   const bool learning = params_.kind == control::ControllerKind::kIrl && policy_;
   double E = learning ? control::state_cost(law_error, policy_->cost.Q) : E_report;
   if (learning && params_.heading_rate_cost > 0.0)
-    E += control::heading_rate_cost(known(m.psi_rate()), cmd.u_bar.y(), params_.heading_rate_cost);
+    E += control::heading_rate_cost(known(m.psi_rate), cmd.u_bar.y(), params_.heading_rate_cost);
   const double U = learning ? control::input_cost(cmd.u_tilde, bounds, policy_->cost.r) : U_report;
 
   msg::ControlCommand& c = out.command;

@@ -34,7 +34,7 @@
 #include "curvetrack_msgs/Path.h"
 #include "curvetrack_msgs/Policy.h"
 #include "curvetrack_msgs/TrackingStatus.h"
-#include "curvetrack_msgs/VehicleState.h"
+#include "estimation/vehicle_estimate.hpp"
 #include "learning/irl_sampler.hpp"
 #include "learning/policy_file.hpp"
 #include "path/vtp.hpp"
@@ -98,9 +98,10 @@ class OnboardController {
   // already at or after t_r: call recompute() so the sim gets a command tagged with the new episode.
   // One with an invalid stamp is refused (rejected_episodes, last_rejection()).
   bool on_episode(const curvetrack_msgs::msg::EpisodeStart& msg);
-  // The command for a state (nullopt: no path, old, or before the episode start; or refused, counted
-  // as rejected_states with last_rejection(): an invalid stamp or non-finite x, y or heading).
-  std::optional<StepOutput> on_state(const curvetrack_msgs::msg::VehicleState& msg);
+  // The command for a state estimate, converted from its message at the node's boundary
+  // (estimation/vehicle_state_message.hpp) (nullopt: no path, old, or before the episode start; or
+  // refused, counted as rejected_states with last_rejection(): non-finite x, y or heading).
+  std::optional<StepOutput> on_state(const estimation::VehicleEstimate& state);
   // Recomputes for the last state after an episode restart.
   std::optional<StepOutput> recompute();
   // The command for the newest state that arrived before the first path, once a path is known
@@ -121,7 +122,7 @@ class OnboardController {
   const ControllerParams& params() const { return params_; }
 
  private:
-  std::optional<StepOutput> step(const curvetrack_msgs::msg::VehicleState& msg, bool recomputing);
+  std::optional<StepOutput> step(const estimation::VehicleEstimate& state, bool recomputing);
   void rebuild_controller();
   void restart_vtp(double s0, std::int64_t t0_ns);
   void close_interval(bool count_drop);
@@ -153,10 +154,10 @@ class OnboardController {
   std::optional<curvetrack_msgs::msg::EpisodeStart> pending_episode_;  // before the path arrived
 
   // Last state
-  std::optional<curvetrack_msgs::msg::VehicleState> unanswered_;  // newest state seen without a path
+  std::optional<estimation::VehicleEstimate> unanswered_;  // newest state seen without a path
   bool have_state_ = false;
   std::int64_t last_stamp_ns_ = 0;
-  curvetrack_msgs::msg::VehicleState last_state_;
+  estimation::VehicleEstimate last_state_;
   bool safe_mode_ = false;
 
   // IRL samples: the one integrator of rho (learning/irl_sampler.hpp), shared with the offline trainer.

@@ -1,6 +1,7 @@
 #include "controller/controller_node.hpp"
 
 #include "dds/shutdown.hpp"
+#include "estimation/vehicle_state_message.hpp"
 #include "service/log.hpp"
 #include "time/clock.hpp"
 #include "time/rate.hpp"
@@ -78,7 +79,7 @@ ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, On
         std::lock_guard<std::mutex> lock(mutex_);
         const bool was_safe = logic_.in_safe_mode();
         const std::int64_t rejected_before = logic_.counters().rejected_states;
-        auto out = logic_.on_state(m);
+        auto out = logic_.on_state(estimation::from_msg(m));  // the rules have checked its stamp and status
         if (logic_.counters().rejected_states > rejected_before) {
           node_.reject_sample(topic("state"), logic_.last_rejection().field,
                               logic_.last_rejection().why + " (also counted as rejected_states; no command)");

@@ -7,5 +7,5 @@ target_include_directories(curvetrack_estimator_lib PUBLIC ${PROJECT_SOURCE_DIR}
 curvetrack_add_library(curvetrack_estimator_messages SOURCES estimator_messages.cpp
   DEPS curvetrack_estimator_lib curvetrack_msgs curvetrack_time)
 curvetrack_add_library(curvetrack_estimator_node SOURCES estimator_node.cpp
-  DEPS curvetrack_estimator_lib curvetrack_estimator_messages curvetrack_service curvetrack_dds)
+  DEPS curvetrack_estimator_lib curvetrack_estimator_messages curvetrack_vehicle_state_message curvetrack_service curvetrack_dds)
 curvetrack_add_executable(curvetrack-estimator SOURCES main.cpp DEPS curvetrack_estimator_node)

@@ -72,10 +72,11 @@ void Estimator::on_episode_start(double t0)
   ++counters_.episodes;
 }
 
-StateData Estimator::state_at(double t)
+estimation::VehicleEstimate Estimator::state_at(std::int64_t t_ns)
 {
-  StateData s;
-  s.stamp = t;
+  const double t = static_cast<double>(t_ns) * 1e-9;
+  estimation::VehicleEstimate s;
+  s.stamp_ns = t_ns;
   ++counters_.states;
   std::optional<estimation::Estimate> e;
   if (ekf_.initialized()) {
@@ -89,13 +90,10 @@ StateData Estimator::state_at(double t)
     return s;
   }
   using namespace estimation;
-  s.x = e->x(kX);
-  s.y = e->x(kY);
-  s.psi = std::remainder(e->x(kPsi), 2.0 * M_PI);
+  s.pose = PlanarPose{e->x(kX), e->x(kY), std::remainder(e->x(kPsi), 2.0 * M_PI)};
   s.v = e->x(kV);
   s.psi_rate = e->x(kPsiRate);
-  s.wind_x = e->x(kWindX);
-  s.wind_y = e->x(kWindY);
+  s.wind = Eigen::Vector2d(e->x(kWindX), e->x(kWindY));
   s.course = e->course;
   s.ground_speed = e->ground_speed;
   s.covariance = e->covariance_row_major();

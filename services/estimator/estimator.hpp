@@ -8,17 +8,9 @@
 #include <string>
 
 #include "estimation/tracking_ekf.hpp"
+#include "estimation/vehicle_estimate.hpp"
 
 namespace curvetrack::estimator {
-
-// The fields of idl/VehicleState.idl (stamp in seconds of the estimator's clock).
-struct StateData {
-  double stamp = 0.0;
-  double x = 0.0, y = 0.0, psi = 0.0, v = 0.0, psi_rate = 0.0, wind_x = 0.0, wind_y = 0.0;
-  double course = 0.0, ground_speed = 0.0;
-  std::array<double, estimation::kStateSize * estimation::kStateSize> covariance{};
-  estimation::EstimateStatus status = estimation::EstimateStatus::kInitializing;
-};
 
 struct EstimatorCounters {
   std::uint64_t gnss_accepted = 0, imu_accepted = 0, airspeed_accepted = 0;
@@ -47,7 +39,7 @@ class Estimator {
   void on_episode_start(double t0);
 
   // The state valid at t. Before the first fix: status INITIALIZING, zeros and a huge covariance.
-  StateData state_at(double t);
+  estimation::VehicleEstimate state_at(std::int64_t t_ns);
 
   const EstimatorCounters& counters() const { return counters_; }
   const estimation::TrackingEkf& ekf() const { return ekf_; }

@@ -1,6 +1,6 @@
 // The estimator's message conversions at the node boundary: sensor samples in as the EKF's
-// measurements, the estimate out as VehicleState. Pure functions: no DDS entity is created (the
-// offline flight loop uses them without a node; tested in tests/services/estimator).
+// measurements (the estimate goes out through estimation/vehicle_state_message.hpp). Pure functions: no DDS entity is
+// created (the offline flight loop uses them without a node; tested in tests/services/estimator).
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,6 @@
 #include "curvetrack_msgs/Airspeed.h"
 #include "curvetrack_msgs/Gnss.h"
 #include "curvetrack_msgs/Imu.h"
-#include "curvetrack_msgs/VehicleState.h"
 #include "estimator/estimator.hpp"
 
 namespace curvetrack::estimator {
@@ -19,6 +18,5 @@ double stamp_seconds(const builtin_interfaces::msg::Time& t);
 estimation::GnssMeasurement from_msg(const curvetrack_msgs::msg::Gnss& m);
 estimation::ImuMeasurement from_msg(const curvetrack_msgs::msg::Imu& m);
 estimation::AirspeedMeasurement from_msg(const curvetrack_msgs::msg::Airspeed& m);
-curvetrack_msgs::msg::VehicleState state_msg(const StateData& s, std::int64_t stamp_ns);
 
 }  // namespace curvetrack::estimator

@@ -2,6 +2,7 @@
 
 #include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
+#include "estimation/vehicle_state_message.hpp"
 #include "service/log.hpp"
 #include "time/rate.hpp"
 
@@ -61,12 +62,12 @@ EstimatorNode::~EstimatorNode()
 
 void EstimatorNode::publish_at(std::int64_t t_ns)
 {
-  StateData s;
+  estimation::VehicleEstimate s;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    s = estimator_.state_at(static_cast<double>(t_ns) * 1e-9);
+    s = estimator_.state_at(t_ns);
   }
-  state_pub_->publish(state_msg(s, t_ns));
+  state_pub_->publish(estimation::to_msg(s));
 }
 
 void EstimatorNode::update_diagnostics()

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "estimation/vehicle_state_message.hpp"
 #include "estimator/estimator_messages.hpp"
 #include "sim/sim_messages.hpp"
 
@@ -66,9 +67,9 @@ bool FlightLoop::step(FlightStep* out)
     for (const auto& s : o.gnss) estimator_.on_gnss(estimator::from_msg(sim::gnss_msg(s)));
     for (const auto& s : o.imu) estimator_.on_imu(estimator::from_msg(sim::imu_msg(s)));
     for (const auto& s : o.airspeed) estimator_.on_airspeed(estimator::from_msg(sim::airspeed_msg(s)));
-    result.state = estimator::state_msg(estimator_.state_at(static_cast<double>(t_ns) * 1e-9), t_ns);
+    result.state = estimation::to_msg(estimator_.state_at(t_ns));
   }
-  result.output = controller_.on_state(result.state);
+  result.output = controller_.on_state(estimation::from_msg(result.state));  // as the node converts it
   if (!result.output) result.output = recomputed;
   if (result.output) {
     const msg::ControlCommand& c = result.output->command;

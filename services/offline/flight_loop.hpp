@@ -18,6 +18,7 @@
 #include "controller/controller.hpp"
 #include "curvetrack_msgs/Path.h"
 #include "curvetrack_msgs/SimTruth.h"
+#include "curvetrack_msgs/VehicleState.h"
 #include "estimation/tracking_ekf.hpp"
 #include "estimator/estimator.hpp"
 #include "sim/sim.hpp"

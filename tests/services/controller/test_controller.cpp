@@ -12,6 +12,7 @@
 #include "control/irl_controller.hpp"
 #include "control/lag_lead.hpp"
 #include "controller/controller.hpp"
+#include "estimation/vehicle_estimate.hpp"
 #include "learning/closed_loop.hpp"
 #include "model/kinematic_model.hpp"
 #include "path/path_file.hpp"
@@ -48,15 +49,14 @@ path::Path training_path() { return path::load_path_file(kTrainingPath).path; }
 
 std::int64_t ns(double seconds) { return time::seconds_to_nanoseconds(seconds); }
 
-msg::VehicleState state(double t, double x, double y, double psi)
+estimation::VehicleEstimate state(double t, double x, double y, double psi)
 {
-  msg::VehicleState s;
-  time::to_idl(ns(t), s.header().stamp());
-  s.x(x);
-  s.y(y);
-  s.psi(psi);
-  s.course(psi);
-  s.v(19.0);
+  estimation::VehicleEstimate s;
+  s.stamp_ns = ns(t);
+  s.pose = PlanarPose{x, y, psi};
+  s.course = psi;
+  s.v = 19.0;
+  s.status = estimation::EstimateStatus::kOk;
   return s;
 }
 
@@ -148,31 +148,19 @@ TEST(OnboardController, TheStateBeforeThePathIsAnsweredOnceThePathArrives)
   EXPECT_FALSE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());  // and not again as a new state
 }
 
-TEST(OnboardController, AStateWithAnInvalidStampIsRefusedNamingTheFieldBeforeOrAfterThePath)
+TEST(OnboardController, ANonFiniteStateIsRefusedNamingTheFieldAndTheNextGoodOneIsFlown)
 {
-  // nanosec >= 1e9 used to throw out of on_state, on the middleware's thread: the end of the process.
+  // (A state message with an invalid stamp never becomes an estimate: dds/sample_rules.hpp drops
+  // it at the subscription, and estimation::from_msg refuses it: tests/common/estimation.)
   controller::OnboardController c(params());
   const path::PathPoint p0 = training_path().at(0.0);
-  msg::VehicleState bad = state(0.0, p0.x, p0.y, p0.psi);
-  bad.header().stamp().nanosec(2'000'000'000u);
-  EXPECT_FALSE(c.on_state(bad).has_value());  // no path yet: it must not be kept for later either
-  EXPECT_EQ(c.counters().rejected_states, 1);
-  EXPECT_EQ(c.counters().states_without_path, 0);
-  EXPECT_EQ(c.last_rejection().field, "header.stamp");
-  EXPECT_NE(c.last_rejection().why.find("2000000000"), std::string::npos) << c.last_rejection().why;
   ASSERT_EQ(c.set_path(path_message()), "");
-  EXPECT_FALSE(c.answer_unanswered(ns(0.0)).has_value());
-  EXPECT_FALSE(c.on_state(bad).has_value());
-  msg::VehicleState before_epoch = state(0.0, p0.x, p0.y, p0.psi);
-  before_epoch.header().stamp().sec(-5);
-  EXPECT_FALSE(c.on_state(before_epoch).has_value());
-  EXPECT_EQ(c.counters().rejected_states, 3);
-  EXPECT_NE(c.last_rejection().why.find("before the epoch"), std::string::npos) << c.last_rejection().why;
-  // A good state afterwards is flown as if the bad ones had never come.
   EXPECT_TRUE(c.on_state(state(0.02, p0.x, p0.y, p0.psi)).has_value());
-  msg::VehicleState nan = state(0.04, std::nan(""), p0.y, p0.psi);
+  estimation::VehicleEstimate nan = state(0.04, std::nan(""), p0.y, p0.psi);
   EXPECT_FALSE(c.on_state(nan).has_value());
+  EXPECT_EQ(c.counters().rejected_states, 1);
   EXPECT_EQ(c.last_rejection().field, "x, y or psi");
+  EXPECT_TRUE(c.on_state(state(0.06, p0.x, p0.y, p0.psi)).has_value());
 }
 
 TEST(OnboardController, AnEpisodeStartWithAnInvalidStampIsRefused)
@@ -226,8 +214,8 @@ TEST(OnboardController, InitializingStatesGetTheSafeCommandAndDoNotAnchorTheVtp)
   controller::OnboardController c(params());
   ASSERT_EQ(c.set_path(path_message()), "");
   // The estimator's first states, before a GNSS fix: zeros, status INITIALIZING.
-  msg::VehicleState init = state(0.0, 0.0, 0.0, 0.0);
-  init.status(msg::VehicleState_Constants::STATUS_INITIALIZING);
+  estimation::VehicleEstimate init = state(0.0, 0.0, 0.0, 0.0);
+  init.status = estimation::EstimateStatus::kInitializing;
   auto out = c.on_state(init);
   ASSERT_TRUE(out.has_value());
   EXPECT_TRUE(out->command.safe_mode());
@@ -433,8 +421,8 @@ std::vector<msg::IrlSample> expect_onboard_samples_are_the_trainers(double headi
   std::vector<msg::IrlSample> onboard;
   double heading_rate = 0.0;
   for (int k = 0; k * dt <= duration + 1e-9; ++k) {
-    msg::VehicleState m = state(k * dt, pose.x, pose.y, pose.psi);
-    m.psi_rate(heading_rate);
+    estimation::VehicleEstimate m = state(k * dt, pose.x, pose.y, pose.psi);
+    m.psi_rate = heading_rate;
     auto out = c.on_state(m);
     EXPECT_TRUE(out.has_value());
     if (!out) return onboard;
@@ -537,9 +525,8 @@ TEST(OnboardController, WindAwareFeedForwardHoldsTheGroundTrackInTheEstimatedWin
 {
   const path::PathPoint p0 = training_path().at(0.0);
   const Eigen::Vector2d tangent(std::cos(p0.psi), std::sin(p0.psi));
-  msg::VehicleState s = state(0.0, p0.x, p0.y, p0.psi);
-  s.wind_x(3.0 * tangent.x());  // a 3 m/s tail wind
-  s.wind_y(3.0 * tangent.y());
+  estimation::VehicleEstimate s = state(0.0, p0.x, p0.y, p0.psi);
+  s.wind = 3.0 * tangent;  // a 3 m/s tail wind
   controller::ControllerParams wind_aware = params("plos");
   wind_aware.feedforward.mode = control::FeedforwardMode::kWindAware;
   for (const bool aware : {false, true}) {
@@ -552,8 +539,7 @@ TEST(OnboardController, WindAwareFeedForwardHoldsTheGroundTrackInTheEstimatedWin
     EXPECT_NEAR(out->tracking.u_bar_w(), aware ? p0.kappa * v_d * v_d / (v_d - 3.0) : p0.kappa * v_d, 1e-9) << aware;
   }
   // An unknown (non-finite) wind counts as still air.
-  s.wind_x(std::numeric_limits<double>::quiet_NaN());
-  s.wind_y(std::numeric_limits<double>::quiet_NaN());
+  s.wind = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   controller::OnboardController c(wind_aware);
   ASSERT_EQ(c.set_path(path_message()), "");
   const auto out = c.on_state(s);
@@ -606,8 +592,8 @@ TEST(OnboardController, ProgressTargetKeepsToTheVehicleWhereThePapersVtpRunsAway
     double x_e = 0.0, s = 0.0;
     for (int k = 0; k <= 100; ++k) {  // 2 s
       const path::PathPoint at = p.at(100.0 + ground_speed * 0.02 * k);
-      msg::VehicleState m = state(0.02 * k, at.x, at.y, at.psi);
-      m.ground_speed(ground_speed);
+      estimation::VehicleEstimate m = state(0.02 * k, at.x, at.y, at.psi);
+      m.ground_speed = ground_speed;
       auto out = c.on_state(m);
       EXPECT_TRUE(out.has_value());
       if (!out) break;
@@ -641,9 +627,9 @@ TEST(OnboardController, WithALagLeadTheLawFliesTheLedErrorAndTrackingReportsTheE
     each->on_episode(episode(1, 0.0, 300.0));
   }
   const PlanarPose start = control::pose_from_error(Eigen::Vector3d(0.2, 0.5, 0.02), p.at(300.0));
-  msg::VehicleState m = state(0.0, start.x, start.y, start.psi);
-  m.psi_rate(rate);
-  m.ground_speed(19.0);
+  estimation::VehicleEstimate m = state(0.0, start.x, start.y, start.psi);
+  m.psi_rate = rate;
+  m.ground_speed = 19.0;
   const auto out = c.on_state(m);
   const auto out_plain = plain.on_state(m);
   ASSERT_TRUE(out && out_plain);
@@ -659,8 +645,8 @@ TEST(OnboardController, WithALagLeadTheLawFliesTheLedErrorAndTrackingReportsTheE
   // The IRL sample starts at the led error: the led pose against the VTP 0.4 s on.
   std::optional<msg::IrlSample> sample;
   for (int k = 1; k <= 5 && !sample; ++k) {
-    msg::VehicleState next = m;
-    time::to_idl(ns(0.02 * k), next.header().stamp());
+    estimation::VehicleEstimate next = m;
+    next.stamp_ns = ns(0.02 * k);
     if (auto o = c.on_state(next); o && o->sample) sample = o->sample;
   }
   ASSERT_TRUE(sample.has_value());
@@ -687,10 +673,10 @@ std::pair<double, double> fly_lagged(controller::OnboardController& c, double ta
   int n = 0, saturated = 0;
   const InputBox box;
   for (int k = 0; k * dt < duration; ++k) {
-    msg::VehicleState m = state(k * dt, x, y, psi);
-    m.psi_rate(r);
-    m.ground_speed(v);
-    m.v(v);
+    estimation::VehicleEstimate m = state(k * dt, x, y, psi);
+    m.psi_rate = r;
+    m.ground_speed = v;
+    m.v = v;
     const auto out = c.on_state(m);
     if (!out) return {std::numeric_limits<double>::infinity(), 1.0};
     const double u_w = out->command.u_w();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/controller.hpp"
+#include "estimation/vehicle_estimate.hpp"
 #include "learning/policy_file.hpp"
 #include "model/kinematic_model.hpp"
 #include "path/path_file.hpp"
@@ -47,19 +48,17 @@ long allocations_in_flight(const controller::ControllerParams& params, int warm_
   model::KinematicModel vehicle;
   const path::PathPoint p0 = pf.path.at(0.0);
   PlanarPose pose{p0.x - 20.0 * std::sin(p0.psi), p0.y + 20.0 * std::cos(p0.psi), p0.psi + 0.4};
-  msg::VehicleState m;
+  estimation::VehicleEstimate m;
+  m.status = estimation::EstimateStatus::kOk;
   long before = 0;
   for (int k = 0; k < warm_up + steps; ++k) {
     if (k == warm_up) before = g_allocations.load();
-    time::to_idl(time::seconds_to_nanoseconds(0.02 * k), m.header().stamp());
-    m.x(pose.x);
-    m.y(pose.y);
-    m.psi(pose.psi);
-    m.course(pose.psi);
-    m.v(15.0);
-    m.ground_speed(15.0);
-    m.wind_x(0.0);
-    m.wind_y(0.0);
+    m.stamp_ns = time::seconds_to_nanoseconds(0.02 * k);
+    m.pose = pose;
+    m.course = pose.psi;
+    m.v = 15.0;
+    m.ground_speed = 15.0;
+    m.wind = Eigen::Vector2d::Zero();
     const auto out = c.on_state(m);
     if (!out) {
       ADD_FAILURE() << "no command at step " << k;

@@ -1,3 +1,3 @@
 curvetrack_add_gtest(test_estimator
   SOURCES test_estimator.cpp
-  DEPS curvetrack_estimator_lib curvetrack_estimator_messages curvetrack_sim_lib)
+  DEPS curvetrack_estimator_lib curvetrack_estimator_messages curvetrack_vehicle_state_message curvetrack_sim_lib)

@@ -11,6 +11,7 @@
 #include "config/params_file.hpp"
 #include "core/input_error.hpp"
 #include "estimation/chi_square.hpp"
+#include "estimation/vehicle_state_message.hpp"
 #include "estimator/estimator.hpp"
 #include "estimator/estimator_messages.hpp"
 #include "estimator/estimator_params.hpp"
@@ -59,7 +60,7 @@ estimation::AirspeedMeasurement to_measurement(const aircraft::AirspeedSample& s
 struct Flight {
   sim::Simulator sim;
   Estimator est;
-  std::vector<estimator::StateData> states;
+  std::vector<estimation::VehicleEstimate> states;
   std::vector<aircraft::TruthState> truth;
 
   explicit Flight(sim::SimParams p) : sim(std::move(p)) {}
@@ -74,7 +75,7 @@ struct Flight {
         if (!gnss_off(g.stamp)) est.on_gnss(to_measurement(g));
       for (const auto& i : out[0].imu) est.on_imu(to_measurement(i));
       for (const auto& a : out[0].airspeed) est.on_airspeed(to_measurement(a));
-      states.push_back(est.state_at(t));
+      states.push_back(est.state_at(sim.time_ns()));
       truth.push_back(out[0].truth);
       sim.set_command(0, 19.0 + 2.0 * std::sin(0.3 * t), 0.2 * std::sin(0.25 * t));
       sim.end_step();
@@ -100,7 +101,7 @@ double position_rmse(const Flight& f, std::size_t from, std::size_t to)
 {
   double sum = 0.0;
   for (std::size_t k = from; k < to; ++k)
-    sum += std::pow(f.states[k].x - f.truth[k].x, 2) + std::pow(f.states[k].y - f.truth[k].y, 2);
+    sum += std::pow(f.states[k].pose.x - f.truth[k].x, 2) + std::pow(f.states[k].pose.y - f.truth[k].y, 2);
   return std::sqrt(sum / static_cast<double>(to - from));
 }
 
@@ -124,7 +125,7 @@ TEST(Estimator, TracksTheFixedWingInGustsFromTheSimsSensors)
     const auto& s = f.states[k];
     Eigen::Matrix2d P;
     P << s.covariance[0], s.covariance[1], s.covariance[7], s.covariance[8];
-    const Eigen::Vector2d e(s.x - f.truth[k].x, s.y - f.truth[k].y);
+    const Eigen::Vector2d e(s.pose.x - f.truth[k].x, s.pose.y - f.truth[k].y);
     const double nees = e.dot(P.ldlt().solve(e));
     inside += nees >= lo && nees <= hi;
     ++n;
@@ -145,7 +146,7 @@ TEST(Estimator, GnssDropoutIsDegradedWithGrowingCovarianceAndRecovers)
   EXPECT_EQ(at(25.0).status, EstimateStatus::kDegraded);
   EXPECT_GT(at(25.0).covariance[0], 4.0 * at(19.0).covariance[0]) << "position variance grows in the dropout";
   EXPECT_EQ(at(28.0).status, EstimateStatus::kOk) << "back once fixes return";
-  EXPECT_LT(std::hypot(at(28.0).x - f.truth[1400].x, at(28.0).y - f.truth[1400].y), 3.0);
+  EXPECT_LT(std::hypot(at(28.0).pose.x - f.truth[1400].x, at(28.0).pose.y - f.truth[1400].y), 3.0);
   EXPECT_GT(f.est.counters().degraded_states, 0u);
 }
 
@@ -155,7 +156,7 @@ TEST(Estimator, AnEpisodeRestartsTheFilterAndDropsOlderMeasurements)
   f.fly(250);
   ASSERT_EQ(f.states.back().status, EstimateStatus::kOk);
   f.est.on_episode_start(5.0);
-  EXPECT_EQ(f.est.state_at(5.0).status, EstimateStatus::kInitializing);
+  EXPECT_EQ(f.est.state_at(5'000'000'000).status, EstimateStatus::kInitializing);
   estimation::GnssMeasurement old;
   old.stamp = 4.9;
   old.x = 1.0;
@@ -252,12 +253,13 @@ TEST(Estimator, ReinitialisationsAreCountedPerSensorNotAsOutliers)
 
 TEST(Estimator, StateMessageCarriesCovarianceAndStatus)
 {
-  estimator::StateData s;
-  s.x = 3.0;
+  estimation::VehicleEstimate s;
+  s.stamp_ns = 1'500'000'000;
+  s.pose.x = 3.0;
   s.covariance[0] = 2.5;
   s.covariance[48] = 0.1;
   s.status = EstimateStatus::kDegraded;
-  const auto m = estimator::state_msg(s, 1'500'000'000);
+  const auto m = estimation::to_msg(s);
   EXPECT_EQ(m.header().stamp().sec(), 1);
   EXPECT_EQ(m.header().stamp().nanosec(), 500'000'000u);
   EXPECT_EQ(m.x(), 3.0);
