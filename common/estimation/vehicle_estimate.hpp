@@ -17,9 +17,9 @@ struct VehicleEstimate {
   PlanarPose pose;            // x east, y north [m], psi heading [rad]
   double v = 0.0;             // airspeed [m/s]
   double psi_rate = 0.0;      // heading rate [rad/s]
-  Eigen::Vector2d wind = Eigen::Vector2d::Zero();  // east, north [m/s]
-  double course = 0.0;        // of the ground velocity [rad]
-  double ground_speed = 0.0;  // [m/s]
+  Eigen::Vector2d wind = Eigen::Vector2d::Zero();                                      // east, north [m/s]
+  double course = 0.0;                                                                 // of the ground velocity [rad]
+  double ground_speed = 0.0;                                                           // [m/s]
   std::array<double, static_cast<std::size_t>(kStateSize) * kStateSize> covariance{};  // row-major, of the EKF state
   EstimateStatus status = EstimateStatus::kInitializing;
 

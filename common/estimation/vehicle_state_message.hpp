@@ -2,8 +2,10 @@
 // estimator (out), the controller (in) and the offline flight loop use.
 #pragma once
 
-#include "curvetrack_msgs/VehicleState.h"
+// Eigen (through the estimate) before the message headers, as sim/sim_messages.hpp says why.
 #include "estimation/vehicle_estimate.hpp"
+
+#include "curvetrack_msgs/VehicleState.h"
 
 namespace curvetrack::estimation {
 

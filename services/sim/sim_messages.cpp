@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "estimation/vehicle_state_message.hpp"
 #include "time/time_point.hpp"
 
 namespace curvetrack::sim {
@@ -83,22 +84,23 @@ msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, st
   return m;
 }
 
+estimation::VehicleEstimate perfect_estimate(const aircraft::TruthState& t, std::int64_t stamp_ns)
+{
+  estimation::VehicleEstimate e;
+  e.stamp_ns = stamp_ns;
+  e.pose = PlanarPose{t.x, t.y, t.psi};
+  e.v = t.airspeed;
+  e.psi_rate = t.yaw_rate;
+  e.wind = Eigen::Vector2d(t.wind_x, t.wind_y);
+  e.course = std::atan2(t.vy, t.vx);
+  e.ground_speed = std::hypot(t.vx, t.vy);
+  e.status = estimation::EstimateStatus::kOk;  // covariance: zeros (the truth is exact)
+  return e;
+}
+
 msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns)
 {
-  msg::VehicleState m;
-  stamp(m, stamp_ns, "enu");
-  m.x(t.x);
-  m.y(t.y);
-  m.psi(t.psi);
-  m.v(t.airspeed);
-  m.psi_rate(t.yaw_rate);
-  m.wind_x(t.wind_x);
-  m.wind_y(t.wind_y);
-  m.course(std::atan2(t.vy, t.vx));
-  m.ground_speed(std::hypot(t.vx, t.vy));
-  m.covariance().fill(0.0);
-  m.status(msg::VehicleState_Constants::STATUS_OK);
-  return m;
+  return estimation::to_msg(perfect_estimate(t, stamp_ns));
 }
 
 msg::EpisodeStart episode_msg(const EpisodeStartData& e)

@@ -7,6 +7,7 @@
 
 // Before the message headers: included after the Fast DDS headers, Eigen 3.4 fails on the
 // Vector2d brace initialisation in path/bspline.hpp.
+#include "estimation/vehicle_estimate.hpp"
 #include "sim/sim.hpp"
 
 #include "curvetrack_msgs/Airspeed.h"
@@ -29,6 +30,8 @@ path::Path path_from_msg(const curvetrack_msgs::msg::Path& m);
 curvetrack_msgs::msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step,
                                          std::uint32_t episode, double altitude_command = 0.0, bool crashed = false);
 // The perfect state of publish_state: truth, zero covariance, status OK.
+estimation::VehicleEstimate perfect_estimate(const aircraft::TruthState& t, std::int64_t stamp_ns);
+// That estimate as its message (estimation/vehicle_state_message.hpp).
 curvetrack_msgs::msg::VehicleState perfect_state_msg(const aircraft::TruthState& t, std::int64_t stamp_ns);
 curvetrack_msgs::msg::EpisodeStart episode_msg(const EpisodeStartData& e);
 curvetrack_msgs::msg::Gnss gnss_msg(const aircraft::GnssSample& s);
