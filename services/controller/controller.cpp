@@ -9,6 +9,7 @@
 #include "control/irl_controller.hpp"
 #include "control/lag_lead.hpp"
 #include "learning/policy_iteration.hpp"
+#include "path/path_message.hpp"
 #include "time/time_point.hpp"
 
 namespace curvetrack::controller {
@@ -77,9 +78,7 @@ std::string OnboardController::set_path(const msg::Path& m)
   if (!(m.v_d() > box.v_min && m.v_d() < box.v_max)) return refuse("v_d outside the speed box (Assumption 1)");
   std::optional<path::Path> p;
   try {
-    std::vector<Eigen::Vector2d> cps;
-    for (const auto& c : m.control_points()) cps.emplace_back(c.x(), c.y());
-    p.emplace(std::move(cps), m.closed());
+    p.emplace(path::path_from_msg(m));
   } catch (const std::exception& e) {
     return refuse(e.what());
   }

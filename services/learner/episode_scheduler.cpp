@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/angles.hpp"
+#include "path/path_message.hpp"
 
 #include "time/time_point.hpp"
 
@@ -98,16 +99,14 @@ std::string EpisodeScheduler::set_path(const std::string& vehicle, const msg::Pa
   Vehicle& v = vehicles_[vehicle];
   if (fresh) v.held = held_;
   if (m.path_id() == v.path_id && v.path) return "";
-  std::vector<Eigen::Vector2d> cps;
   try {
-    for (const auto& c : m.control_points()) cps.emplace_back(c.x(), c.y());
-    v.path.emplace(cps, m.closed());
+    v.path.emplace(path::path_from_msg(m));
   } catch (const std::exception& e) {
     return e.what();
   }
   v.path_id = m.path_id();
   v.v_d = m.v_d();
-  v.control_points = std::move(cps);
+  v.control_points = v.path->control_points();
   v.closed = m.closed();
   v.sampler = make_sampler(vehicle, *v.path);
   v.want_new = true;

@@ -5,6 +5,7 @@
 
 #include "estimation/vehicle_state_message.hpp"
 #include "estimator/estimator_messages.hpp"
+#include "path/path_message.hpp"
 #include "sim/sim_messages.hpp"
 
 namespace curvetrack::offline {
@@ -24,7 +25,7 @@ sim::SimParams one_vehicle(sim::SimParams p)
 
 FlightLoop::FlightLoop(FlightSpec spec)
     : spec_(std::move(spec)),
-      path_(sim::path_from_msg(spec_.path)),
+      path_(path::path_from_msg(spec_.path)),
       sim_(one_vehicle(spec_.sim)),
       estimator_(spec_.ekf),
       controller_(spec_.controller, spec_.policy)

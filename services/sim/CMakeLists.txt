@@ -9,5 +9,5 @@ curvetrack_add_library(curvetrack_sim_messages SOURCES sim_messages.cpp
   DEPS curvetrack_sim_lib curvetrack_vehicle_state_message curvetrack_msgs curvetrack_time)
 curvetrack_add_library(curvetrack_sim_node
   SOURCES sim_node.cpp
-  DEPS curvetrack_sim_lib curvetrack_sim_messages curvetrack_service curvetrack_dds curvetrack_metrics)
+  DEPS curvetrack_sim_lib curvetrack_sim_messages curvetrack_path_message curvetrack_service curvetrack_dds curvetrack_metrics)
 curvetrack_add_executable(curvetrack-sim SOURCES main.cpp DEPS curvetrack_sim_node)

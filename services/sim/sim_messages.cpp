@@ -159,13 +159,6 @@ msg::Airspeed airspeed_msg(const aircraft::AirspeedSample& s)
   return m;
 }
 
-path::Path path_from_msg(const msg::Path& m)
-{
-  std::vector<Eigen::Vector2d> points;
-  for (const auto& p : m.control_points()) points.emplace_back(p.x(), p.y());
-  return path::Path(std::move(points), m.closed());
-}
-
 msg::Clock clock_msg(std::int64_t stamp_ns)
 {
   msg::Clock c;

@@ -23,9 +23,6 @@
 namespace curvetrack::sim {
 
 SimCommandData from_msg(const curvetrack_msgs::msg::SimCommand& m);
-// The path of mission/path, rebuilt from its control points; throws (std::invalid_argument, ...)
-// when they make no path.
-path::Path path_from_msg(const curvetrack_msgs::msg::Path& m);
 
 curvetrack_msgs::msg::SimTruth truth_msg(const aircraft::TruthState& t, std::int64_t stamp_ns, std::uint64_t step,
                                          std::uint32_t episode, double altitude_command = 0.0, bool crashed = false);

@@ -12,6 +12,7 @@
 #include "dds/sample_checks.hpp"
 #include "dds/shutdown.hpp"
 #include "metrics/signal_metrics.hpp"
+#include "path/path_message.hpp"
 #include "service/log.hpp"
 
 namespace curvetrack::sim {
@@ -181,7 +182,7 @@ void SimNode::on_sim_command(std::size_t i, const msg::SimCommand& m)
 void SimNode::on_path(std::size_t i, const msg::Path& m)
 {
   try {
-    path::Path path = path_from_msg(m);
+    path::Path path = path::path_from_msg(m);
     std::lock_guard<std::mutex> lock(sim_mutex_);
     sim_.set_path(i, m.path_id(), std::isfinite(m.v_d()) ? m.v_d() : 0.0, std::move(path));
   } catch (const std::exception& e) {

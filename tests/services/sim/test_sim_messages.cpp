@@ -1,6 +1,7 @@
 // The sim's message conversions (pure functions: no DDS entity is created).
 #include <gtest/gtest.h>
 
+#include "path/path_message.hpp"
 #include "sim/sim_messages.hpp"
 #include "time/time_point.hpp"
 
@@ -72,13 +73,13 @@ TEST(SimMessages, APathIsRebuiltFromItsControlPointsAndABadOneIsRefused)
     p.y(i % 2 == 0 ? 0.0 : 50.0);
     m.control_points().push_back(p);
   }
-  const curvetrack::path::Path path = path_from_msg(m);
+  const curvetrack::path::Path path = curvetrack::path::path_from_msg(m);
   EXPECT_FALSE(path.closed());
   ASSERT_EQ(path.control_points().size(), 5u);
   EXPECT_EQ(path.control_points()[3].x(), 300.0);
   EXPECT_EQ(path.control_points()[3].y(), 50.0);
   m.control_points().resize(3);  // an open cubic B-spline needs 4
-  EXPECT_THROW(path_from_msg(m), std::invalid_argument);
+  EXPECT_THROW(curvetrack::path::path_from_msg(m), std::invalid_argument);
 }
 
 TEST(SimMessages, ClockCarriesTheStepStamp)
