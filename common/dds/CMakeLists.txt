@@ -10,6 +10,6 @@ add_custom_command(
 
 curvetrack_add_library(curvetrack_dds
   SOURCES endpoint.cpp graph.cpp node.cpp profile.cpp qos.cpp raw_endpoint.cpp sample_rejections.cpp sample_rules.cpp
-          security.cpp shutdown.cpp ${profile_cpp}
+          security.cpp shutdown.cpp topics.cpp ${profile_cpp}
   DEPS curvetrack_msgs curvetrack_core curvetrack_names curvetrack_log curvetrack_time fastrtps OpenSSL::Crypto
        Threads::Threads)

@@ -127,6 +127,13 @@ std::string Node::fully_qualified_name() const
   return names::fully_qualified_node_name(options_.ns, options_.name);
 }
 
+void Node::check_contract(const topics::TopicSpec& topic, topics::Service service, bool writer)
+{
+  if (writer ? topic.written_by(service) : topic.read_by(service)) return;
+  throw std::logic_error(std::string("the topic contract (common/dds/topics.hpp) has no ") +
+                         (writer ? "writer" : "reader") + " " + topics::service_name(service) + " of " + topic.name);
+}
+
 std::string Node::resolve_topic_name(const std::string& name) const
 {
   try {

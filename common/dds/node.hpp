@@ -13,6 +13,7 @@
 #include "dds/sample_rejections.hpp"
 #include "dds/security.hpp"
 #include "dds/subscription.hpp"
+#include "dds/topics.hpp"
 
 namespace curvetrack::dds {
 
@@ -74,6 +75,32 @@ class Node {
     return create_subscription<Msg>(topic, qos, typename Subscription<Msg>::Callback{});
   }
 
+  // The contract's endpoints (dds/topics.hpp): name, type and QoS from the entry, under scope
+  // (TopicSpec::scoped: "" = the node's namespace; the vehicle's namespace for services that
+  // serve several). Throws std::logic_error if the contract does not list the service as a
+  // writer (reader) of the topic: the table, the docs and the DDS Security grants would be wrong.
+  template <class Msg>
+  std::unique_ptr<Publisher<Msg>> create_publisher(const topics::Topic<Msg>& topic, topics::Service writer,
+                                                   const std::string& scope = "")
+  {
+    check_contract(topic, writer, true);
+    return create_publisher<Msg>(topic.scoped(scope), topic.writer_qos(writer));
+  }
+  template <class Msg>
+  std::unique_ptr<Subscription<Msg>> create_subscription(const topics::Topic<Msg>& topic, topics::Service reader,
+                                                         const std::string& scope,
+                                                         typename Subscription<Msg>::Callback callback)
+  {
+    check_contract(topic, reader, false);
+    return create_subscription<Msg>(topic.scoped(scope), topic.qos, std::move(callback));
+  }
+  template <class Msg>
+  std::unique_ptr<Subscription<Msg>> create_subscription(const topics::Topic<Msg>& topic, topics::Service reader,
+                                                         typename Subscription<Msg>::Callback callback)
+  {
+    return create_subscription(topic, reader, std::string(), std::move(callback));
+  }
+
   // The samples this node's subscriptions refused, per resolved topic name (what diagnostics
   // publishes as rejected_samples). Shared: it may outlive the node.
   std::shared_ptr<SampleRejections> rejections() const;
@@ -86,6 +113,8 @@ class Node {
   std::shared_ptr<NodeCore> core() const { return core_; }
 
  private:
+  static void check_contract(const topics::TopicSpec& topic, topics::Service service, bool writer);
+
   NodeOptions options_;
   std::string profile_;
   std::optional<EnclaveFiles> security_;

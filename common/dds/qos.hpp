@@ -24,21 +24,24 @@ struct QosPreset {
   bool keep_all = false;
 
   // Sensor data: best effort, keep_last 5 — a lost sample is replaced by the next one.
-  static QosPreset sensor() { return {Reliability::kBestEffort, Durability::kVolatile, 5}; }
+  static constexpr QosPreset sensor() { return {Reliability::kBestEffort, Durability::kVolatile, 5}; }
   // The writer side of sensor-like streams (sensors, sim/truth, control/tracking): offered reliable
   // (readers may still take them best effort). Fast DDS 2.9 sends best-effort writers' samples to
   // same-host readers over UDP even when shared memory reaches them; a reliable writer uses SHM, so
   // a lockstep step's sensors travel with its /clock (one transport, one receive thread: in order)
   // and a recorder asking for reliable gets every sample. keep_last 5 never blocks the writer.
-  static QosPreset sensor_writer() { return {Reliability::kReliable, Durability::kVolatile, 5}; }
+  static constexpr QosPreset sensor_writer() { return {Reliability::kReliable, Durability::kVolatile, 5}; }
   // Commands, state, status: reliable, keep_last depth.
-  static QosPreset reliable(int32_t depth = 10) { return {Reliability::kReliable, Durability::kVolatile, depth}; }
+  static constexpr QosPreset reliable(int32_t depth = 10)
+  {
+    return {Reliability::kReliable, Durability::kVolatile, depth};
+  }
   // Latched: the last sample is kept for late joiners (path, policy).
-  static QosPreset latched() { return {Reliability::kReliable, Durability::kTransientLocal, 1}; }
+  static constexpr QosPreset latched() { return {Reliability::kReliable, Durability::kTransientLocal, 1}; }
   // The lockstep hops state and control/command: reliable, keep_last depth, and kept for late
   // joiners, so a sample written before the other side's endpoint matched (discovery completes
   // on the two sides at different times) is still delivered when it does.
-  static QosPreset reliable_durable(int32_t depth = 10)
+  static constexpr QosPreset reliable_durable(int32_t depth = 10)
   {
     return {Reliability::kReliable, Durability::kTransientLocal, depth};
   }
@@ -47,11 +50,11 @@ struct QosPreset {
   // `bound` samples, so a lagging reliable reader (a recorder) is repaired from the history
   // instead of losing what keep_last would overwrite. The sim throttles the loop on it
   // (docs/design/services.md, "Recording a lockstep run").
-  static QosPreset stream_writer(int32_t bound = kSimStreamBound)
+  static constexpr QosPreset stream_writer(int32_t bound = kSimStreamBound)
   {
     return {Reliability::kReliable, Durability::kVolatile, bound, true};
   }
-  static QosPreset durable_stream_writer(int32_t bound = kLoopStreamBound)
+  static constexpr QosPreset durable_stream_writer(int32_t bound = kLoopStreamBound)
   {
     return {Reliability::kReliable, Durability::kTransientLocal, bound, true};
   }
@@ -64,7 +67,7 @@ struct QosPreset {
   static constexpr int32_t kSimStreamBound = 1000;
   static constexpr int32_t kLoopStreamBound = 3000;
   // IRL samples: reliable with a deep history so a slow learner loses nothing.
-  static QosPreset samples() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
+  static constexpr QosPreset samples() { return {Reliability::kReliable, Durability::kVolatile, 1000}; }
 
   eprosima::fastdds::dds::DataWriterQos writer_qos() const;
   eprosima::fastdds::dds::DataReaderQos reader_qos() const;

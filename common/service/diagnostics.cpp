@@ -17,8 +17,9 @@ Diagnostics::Diagnostics(dds::Node& node, std::string service, std::chrono::mill
       rejections_(node.rejections()),
       period_(period)
 {
-  pub_ = node.create_publisher<curvetrack_msgs::msg::Diagnostics>(ns.empty() ? "diagnostics" : ns + "/diagnostics",
-                                                                  dds::QosPreset::reliable(10));
+  // A flight service by its name; anything else (a test, a tool) as a tool.
+  const dds::topics::Service writer = dds::topics::service_named(service_).value_or(dds::topics::Service::kTools);
+  pub_ = node.create_publisher(dds::topics::kDiagnostics, writer, ns);
   if (period_.count() > 0) thread_ = std::thread([this] { run(); });
 }
 

@@ -12,7 +12,8 @@ namespace curvetrack::service {
 
 class ServiceClock {
  public:
-  ServiceClock(dds::Node& node, bool use_sim_time);
+  // service: who reads /clock (the topic contract, dds/topics.hpp).
+  ServiceClock(dds::Node& node, dds::topics::Service service, bool use_sim_time);
   ~ServiceClock();
 
   time::Clock& clock() { return *clock_; }

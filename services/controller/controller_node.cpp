@@ -9,6 +9,7 @@
 namespace curvetrack::controller {
 
 namespace msg = curvetrack_msgs::msg;
+constexpr dds::topics::Service kSelf = dds::topics::Service::kController;
 
 ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, OnboardController logic,
                                const std::string& vehicle)
@@ -24,14 +25,12 @@ ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, On
   diagnostics_.set_status(service::Level::kWarn, "waiting for mission/path");
   // Durable, like state and /clock: an answer written before the sim's reader matched on this
   // side still arrives (discovery completes at different times on the two sides). keep_all: a
-  // lagging recorder is repaired from the history (QosPreset::durable_stream_writer).
-  command_pub_ =
-      node_.create_publisher<msg::ControlCommand>(topic("control/command"), dds::QosPreset::durable_stream_writer());
-  tracking_pub_ = node_.create_publisher<msg::TrackingStatus>(
-      topic("control/tracking"), dds::QosPreset::stream_writer(dds::QosPreset::kLoopStreamBound));
-  sample_pub_ = node_.create_publisher<msg::IrlSample>(topic("learning/samples"), dds::QosPreset::samples());
-  path_sub_ = node_.create_subscription<msg::Path>(
-      topic("mission/path"), dds::QosPreset::latched(), [this](const msg::Path& m, const dds::MessageInfo&) {
+  // lagging recorder is repaired from the history (a loop stream of dds/topics.hpp).
+  command_pub_ = node_.create_publisher(dds::topics::kControlCommand, kSelf, vehicle);
+  tracking_pub_ = node_.create_publisher(dds::topics::kTracking, kSelf, vehicle);
+  sample_pub_ = node_.create_publisher(dds::topics::kSamples, kSelf, vehicle);
+  path_sub_ = node_.create_subscription(
+      dds::topics::kPath, kSelf, vehicle, [this](const msg::Path& m, const dds::MessageInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         const std::string why = logic_.set_path(m);
         if (!why.empty())
@@ -49,8 +48,8 @@ ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, On
         }
         sync_counters();
       });
-  policy_sub_ = node_.create_subscription<msg::Policy>(
-      topic("learning/policy"), dds::QosPreset::latched(), [this](const msg::Policy& m, const dds::MessageInfo&) {
+  policy_sub_ = node_.create_subscription(
+      dds::topics::kPolicy, kSelf, vehicle, [this](const msg::Policy& m, const dds::MessageInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         std::string why;
         const PolicyDecision d = logic_.offer_policy(m, &why);
@@ -61,8 +60,8 @@ ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, On
                                   label_ + "learning/policy rejected (" + std::string(to_string(d)) + "): " + why);
         sync_counters();
       });
-  episode_sub_ = node_.create_subscription<msg::EpisodeStart>(
-      topic("sim/episode"), dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+  episode_sub_ = node_.create_subscription(
+      dds::topics::kEpisode, kSelf, vehicle, [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
         if (!m.vehicle().empty() && m.vehicle() != vehicle_) return;
         std::lock_guard<std::mutex> lock(mutex_);
         const std::int64_t rejected_before = logic_.counters().rejected_episodes;
@@ -73,9 +72,8 @@ ControllerNode::ControllerNode(dds::Node& node, service::ServiceClock& clock, On
           node_.reject_sample(topic("sim/episode"), logic_.last_rejection().field, logic_.last_rejection().why);
         sync_counters();
       });
-  state_sub_ = node_.create_subscription<msg::VehicleState>(
-      topic("state"), dds::QosPreset::reliable_durable(10),
-      [this](const msg::VehicleState& m, const dds::MessageInfo&) {
+  state_sub_ = node_.create_subscription(
+      dds::topics::kState, kSelf, vehicle, [this](const msg::VehicleState& m, const dds::MessageInfo&) {
         std::lock_guard<std::mutex> lock(mutex_);
         const bool was_safe = logic_.in_safe_mode();
         const std::int64_t rejected_before = logic_.counters().rejected_states;

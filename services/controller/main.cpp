@@ -29,7 +29,7 @@ int main(int argc, char** argv)
   config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     dds::Node node(service::node_options(args));
-    service::ServiceClock clock(node, use_sim_time);
+    service::ServiceClock clock(node, dds::topics::Service::kController, use_sim_time);
     // One controller per vehicle namespace, sharing the participant and the clock.
     const std::vector<std::string> vehicles = params.vehicles.empty() ? std::vector<std::string>{""} : params.vehicles;
     std::vector<std::unique_ptr<controller::ControllerNode>> services;

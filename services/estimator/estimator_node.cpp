@@ -9,36 +9,35 @@
 namespace curvetrack::estimator {
 
 namespace msg = curvetrack_msgs::msg;
+constexpr dds::topics::Service kSelf = dds::topics::Service::kEstimator;
 
 EstimatorNode::EstimatorNode(dds::Node& node, EstimatorParams params)
-    : node_(node), params_(params), estimator_(params_.ekf), clock_(node, params_.use_sim_time)
+    : node_(node), params_(params), estimator_(params_.ekf), clock_(node, kSelf, params_.use_sim_time)
 {
   diagnostics_ = std::make_unique<service::Diagnostics>(node_, "estimator");
   // Durable: a controller whose reader matches after a state was published (start-up) still gets
   // it: in lockstep the sim waits for the answer to exactly that state.
-  // keep_all: a lagging recorder is repaired from the history (QosPreset::durable_stream_writer).
-  state_pub_ = node_.create_publisher<msg::VehicleState>("state", dds::QosPreset::durable_stream_writer());
-  gnss_sub_ = node_.create_subscription<msg::Gnss>(
-      "sensors/gnss", dds::QosPreset::sensor(), [this](const msg::Gnss& m, const dds::MessageInfo&) {
-        if (!dds::accept_stamp(node_, "sensors/gnss", "header.stamp", m.header().stamp())) return;
-        std::lock_guard<std::mutex> lock(mutex_);
-        estimator_.on_gnss(from_msg(m));
-      });
-  imu_sub_ = node_.create_subscription<msg::Imu>(
-      "sensors/imu", dds::QosPreset::sensor(), [this](const msg::Imu& m, const dds::MessageInfo&) {
-        if (!dds::accept_stamp(node_, "sensors/imu", "header.stamp", m.header().stamp())) return;
-        std::lock_guard<std::mutex> lock(mutex_);
-        estimator_.on_imu(from_msg(m));
-      });
-  airspeed_sub_ = node_.create_subscription<msg::Airspeed>(
-      "sensors/airspeed", dds::QosPreset::sensor(), [this](const msg::Airspeed& m, const dds::MessageInfo&) {
+  // keep_all: a lagging recorder is repaired from the history (a loop stream of dds/topics.hpp).
+  state_pub_ = node_.create_publisher(dds::topics::kState, kSelf);
+  gnss_sub_ = node_.create_subscription(dds::topics::kGnss, kSelf, [this](const msg::Gnss& m, const dds::MessageInfo&) {
+    if (!dds::accept_stamp(node_, "sensors/gnss", "header.stamp", m.header().stamp())) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_.on_gnss(from_msg(m));
+  });
+  imu_sub_ = node_.create_subscription(dds::topics::kImu, kSelf, [this](const msg::Imu& m, const dds::MessageInfo&) {
+    if (!dds::accept_stamp(node_, "sensors/imu", "header.stamp", m.header().stamp())) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_.on_imu(from_msg(m));
+  });
+  airspeed_sub_ =
+      node_.create_subscription(dds::topics::kAirspeed, kSelf, [this](const msg::Airspeed& m, const dds::MessageInfo&) {
         if (!dds::accept_stamp(node_, "sensors/airspeed", "header.stamp", m.header().stamp())) return;
         std::lock_guard<std::mutex> lock(mutex_);
         estimator_.on_airspeed(from_msg(m));
       });
   if (params_.reset_on_episode) {
-    episode_sub_ = node_.create_subscription<msg::EpisodeStart>(
-        "sim/episode", dds::QosPreset::latched(), [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+    episode_sub_ = node_.create_subscription(
+        dds::topics::kEpisode, kSelf, [this](const msg::EpisodeStart& m, const dds::MessageInfo&) {
           if (!dds::accept_stamp(node_, "sim/episode", "header.stamp", m.header().stamp())) return;
           std::lock_guard<std::mutex> lock(mutex_);
           estimator_.on_episode_start(stamp_seconds(m.header().stamp()));

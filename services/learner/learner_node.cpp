@@ -12,6 +12,7 @@
 namespace curvetrack::learner {
 
 namespace msg = curvetrack_msgs::msg;
+constexpr dds::topics::Service kSelf = dds::topics::Service::kLearner;
 
 LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Checkpoint> resume,
                          std::optional<learning::PolicyFile> initial)
@@ -20,30 +21,30 @@ LearnerNode::LearnerNode(dds::Node& node, LearnerParams params, std::optional<Ch
       diagnostics_(node, "learner"),
       supervisor_(std::move(params), std::move(resume), std::move(initial))
 {
-  status_pub_ = node_.create_publisher<msg::LearnerStatus>("/learner/status", dds::QosPreset::reliable(10));
+  status_pub_ = node_.create_publisher(dds::topics::kLearnerStatus, kSelf);
   for (const std::string& v : params_.vehicles) {
     VehicleIo& io = io_[v];
-    io.policy_pub = node_.create_publisher<msg::Policy>(v + "/learning/policy", dds::QosPreset::latched());
-    io.command_pub = node_.create_publisher<msg::SimCommand>(v + "/sim/command", dds::QosPreset::reliable(10));
-    io.path_sub = node_.create_subscription<msg::Path>(v + "/mission/path", dds::QosPreset::latched(), [this, v](const msg::Path& m, const dds::MessageInfo&) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const std::string why = supervisor_.on_path(v, m);
-      if (!why.empty()) {
-        service::log::warn() << v << "/mission/path refused: " << why;
-        diagnostics_.increment("rejected_paths");
-        return;
-      }
-      wake_.notify_all();
-    });
-    io.episode_sub = node_.create_subscription<msg::EpisodeStart>(
-        v + "/sim/episode", dds::QosPreset::latched(), [this, v](const msg::EpisodeStart& m, const dds::MessageInfo&) {
+    io.policy_pub = node_.create_publisher(dds::topics::kPolicy, kSelf, v);
+    io.command_pub = node_.create_publisher(dds::topics::kSimCommand, kSelf, v);
+    io.path_sub =
+        node_.create_subscription(dds::topics::kPath, kSelf, v, [this, v](const msg::Path& m, const dds::MessageInfo&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          const std::string why = supervisor_.on_path(v, m);
+          if (!why.empty()) {
+            service::log::warn() << v << "/mission/path refused: " << why;
+            diagnostics_.increment("rejected_paths");
+            return;
+          }
+          wake_.notify_all();
+        });
+    io.episode_sub = node_.create_subscription(
+        dds::topics::kEpisode, kSelf, v, [this, v](const msg::EpisodeStart& m, const dds::MessageInfo&) {
           if (!dds::accept_stamp(node_, v + "/sim/episode", "header.stamp", m.header().stamp())) return;
           std::lock_guard<std::mutex> lock(mutex_);
           supervisor_.on_episode_start(m);
         });
-    io.sample_sub = node_.create_subscription<msg::IrlSample>(
-        v + "/learning/samples", dds::QosPreset::samples(),
-        [this, v](const msg::IrlSample& m, const dds::MessageInfo&) {
+    io.sample_sub = node_.create_subscription(
+        dds::topics::kSamples, kSelf, v, [this, v](const msg::IrlSample& m, const dds::MessageInfo&) {
           // Checked here: the samples are used later, on the learner's own thread.
           if (!dds::accept_stamp(node_, v + "/learning/samples", "header.stamp", m.header().stamp())) return;
           std::lock_guard<std::mutex> lock(mutex_);

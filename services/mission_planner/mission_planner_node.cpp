@@ -10,16 +10,16 @@ MissionPlannerNode::MissionPlannerNode(dds::Node& node, MissionPlannerParams par
 {
   diagnostics_.counter("missions_accepted") = static_cast<int64_t>(planner_.accepted());
   diagnostics_.counter("missions_refused") = static_cast<int64_t>(planner_.refused());
-  path_pub_ = node_.create_publisher<curvetrack_msgs::msg::Path>("mission/path", dds::QosPreset::latched());
+  path_pub_ = node_.create_publisher(dds::topics::kPath, dds::topics::Service::kPlanner);
   publish_current();
-  request_sub_ = node_.create_subscription<curvetrack_msgs::msg::MissionRequest>(
-      "mission/request", dds::QosPreset::reliable(10),
-      [this](const curvetrack_msgs::msg::MissionRequest& r, const dds::MessageInfo&) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const Outcome o = planner_.request(r);
-        log_outcome(o, "mission/request");
-        if (o.accepted) publish_current();
-      });
+  request_sub_ =
+      node_.create_subscription(dds::topics::kMissionRequest, dds::topics::Service::kPlanner,
+                                [this](const curvetrack_msgs::msg::MissionRequest& r, const dds::MessageInfo&) {
+                                  std::lock_guard<std::mutex> lock(mutex_);
+                                  const Outcome o = planner_.request(r);
+                                  log_outcome(o, "mission/request");
+                                  if (o.accepted) publish_current();
+                                });
 }
 
 MissionPlannerNode::~MissionPlannerNode() { request_sub_.reset(); }

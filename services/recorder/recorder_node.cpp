@@ -12,19 +12,14 @@ namespace curvetrack::recorder {
 
 using namespace std::chrono_literals;
 
-std::int32_t contract_depth(const std::string& topic, const dds::QosPreset& writer_qos)
+std::int32_t contract_depth(const std::string& topic, const std::string& dds_type, const dds::QosPreset& writer_qos)
 {
-  const auto ends_with = [&](const std::string& suffix) {
-    return topic.size() >= suffix.size() && topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with("/state") || ends_with("/control/command")) return dds::QosPreset::reliable_durable().depth;
-  if (topic.find("/sensors/") != std::string::npos || ends_with("/sim/truth") || ends_with("/control/tracking"))
-    return dds::QosPreset::sensor_writer().depth;
+  if (const dds::topics::TopicSpec* entry = dds::topics::find(topic, dds_type)) return entry->qos.depth;
+  // Not in the contract (another name, or another type on one of its names): the depth of the
+  // preset the writer's QoS looks like.
   if (writer_qos.durability == dds::QosPreset::Durability::kTransientLocal) return dds::QosPreset::latched().depth;
-  if (ends_with("/learning/samples")) return dds::QosPreset::samples().depth;
-  if (topic == "/clock") return 1;
   if (writer_qos.reliability == dds::QosPreset::Reliability::kBestEffort) return dds::QosPreset::sensor().depth;
-  return 10;
+  return dds::QosPreset::reliable().depth;
 }
 
 std::string default_output_name()
@@ -107,11 +102,11 @@ void RecorderNode::update_subscriptions()
     }
     const dds::QosPreset reader_qos = dds::compatible_reader_qos(list, static_cast<std::int32_t>(params_.reader_depth));
     dds::QosPreset writer_qos = reader_qos;
-    writer_qos.depth = contract_depth(topic, reader_qos);
+    writer_qos.depth = contract_depth(topic, type, reader_qos);
     std::vector<dds::QosPreset> offered;  // each writer's, for rosbag2's offered_qos_profiles
     for (const auto& w : list) {
       dds::QosPreset q{w.reliability, w.durability, 0};
-      q.depth = contract_depth(topic, q);
+      q.depth = contract_depth(topic, type, q);
       offered.push_back(q);
     }
     try {

@@ -20,9 +20,12 @@
 
 namespace curvetrack::recorder {
 
-// The history depth the contract gives a topic's writers (recorded in the channel metadata, so a
-// replay re-creates an equivalent writer; DDS discovery does not announce depths).
-std::int32_t contract_depth(const std::string& topic, const dds::QosPreset& writer_qos);
+// The history depth the contract gives a topic (dds/topics.hpp: its entry's QoS), recorded in the
+// channel metadata so that a replay re-creates an equivalent writer (DDS discovery does not
+// announce depths). A topic not in the contract (by resolved name and DDS type name) gets the
+// depth of the preset its writer's QoS looks like: transient_local 1 (latched), best effort 5
+// (sensor), else 10 (reliable).
+std::int32_t contract_depth(const std::string& topic, const std::string& dds_type, const dds::QosPreset& writer_qos);
 
 // A file name for now: "recording-20260101-120000.mcap".
 std::string default_output_name();

@@ -18,6 +18,7 @@
 namespace curvetrack::sim {
 
 namespace msg = curvetrack_msgs::msg;
+constexpr dds::topics::Service kSelf = dds::topics::Service::kSim;
 using Clock = std::chrono::steady_clock;
 
 struct SimNode::VehicleIo {
@@ -66,43 +67,40 @@ SimNode::SimNode(dds::Node& node, SimParams params)
 {
   // Latched: a late joiner (an estimator whose reader matched after step 0, a tool) learns the
   // current time at once instead of waiting for, or missing, the next step.
-  clock_pub_ = node_.create_publisher<msg::Clock>("/clock", dds::QosPreset::latched());
+  clock_pub_ = node_.create_publisher(dds::topics::kClock, kSelf);
   for (std::size_t i = 0; i < sim_.vehicle_count(); ++i) {
     auto io = std::make_unique<VehicleIo>();
-    const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
-    io->ns = ns;
-    // keep_all streams: a recorder that lags is repaired, never overwritten (deliver()).
+    const std::string& vehicle = sim_.vehicle_name(i);
+    io->ns = vehicle == "/" ? "" : vehicle;
+    // keep_all streams with the sim's (pacing) bound: a recorder that lags is repaired, never
+    // overwritten (deliver()).
     if (params_.publish_sensors) {
-      io->gnss = node_.create_publisher<msg::Gnss>(ns + "/sensors/gnss", dds::QosPreset::stream_writer());
-      io->imu = node_.create_publisher<msg::Imu>(ns + "/sensors/imu", dds::QosPreset::stream_writer());
-      io->airspeed = node_.create_publisher<msg::Airspeed>(ns + "/sensors/airspeed", dds::QosPreset::stream_writer());
+      io->gnss = node_.create_publisher(dds::topics::kGnss, kSelf, vehicle);
+      io->imu = node_.create_publisher(dds::topics::kImu, kSelf, vehicle);
+      io->airspeed = node_.create_publisher(dds::topics::kAirspeed, kSelf, vehicle);
     }
-    io->truth = node_.create_publisher<msg::SimTruth>(ns + "/sim/truth", dds::QosPreset::stream_writer());
-    if (params_.publish_state)  // as the estimator's, with the sim's (pacing) bound
-      io->state = node_.create_publisher<msg::VehicleState>(
-          ns + "/state", dds::QosPreset::durable_stream_writer(dds::QosPreset::kSimStreamBound));
-    io->episode_pub = node_.create_publisher<msg::EpisodeStart>(ns + "/sim/episode", dds::QosPreset::latched());
+    io->truth = node_.create_publisher(dds::topics::kSimTruth, kSelf, vehicle);
+    if (params_.publish_state) io->state = node_.create_publisher(dds::topics::kState, kSelf, vehicle);
+    io->episode_pub = node_.create_publisher(dds::topics::kEpisode, kSelf, vehicle);
     io_.push_back(std::move(io));
   }
   diagnostics_ = std::make_unique<service::Diagnostics>(node_, "sim");
   // Subscriptions last: their callbacks may run at once and use everything above.
   for (std::size_t i = 0; i < sim_.vehicle_count(); ++i) {
     VehicleIo& io = *io_[i];
-    const std::string ns = sim_.vehicle_name(i) == "/" ? "" : sim_.vehicle_name(i);
-    io.command_sub = node_.create_subscription<msg::ControlCommand>(
-        ns + "/control/command", dds::QosPreset::reliable_durable(10),
-        [this, i](const msg::ControlCommand& m, const dds::MessageInfo& info) {
-          on_command(i, m, info.reception_timestamp_ns);
-        });
-    io.sim_command_sub = node_.create_subscription<msg::SimCommand>(
-        ns + "/sim/command", dds::QosPreset::reliable(10),
+    const std::string& vehicle = sim_.vehicle_name(i);
+    io.command_sub = node_.create_subscription(dds::topics::kControlCommand, kSelf, vehicle,
+                                               [this, i](const msg::ControlCommand& m, const dds::MessageInfo& info) {
+                                                 on_command(i, m, info.reception_timestamp_ns);
+                                               });
+    io.sim_command_sub = node_.create_subscription(
+        dds::topics::kSimCommand, kSelf, vehicle,
         [this, i](const msg::SimCommand& m, const dds::MessageInfo&) { on_sim_command(i, m); });
-    io.path_sub = node_.create_subscription<msg::Path>(
-        ns + "/mission/path", dds::QosPreset::latched(),
-        [this, i](const msg::Path& m, const dds::MessageInfo&) { on_path(i, m); });
+    io.path_sub = node_.create_subscription(dds::topics::kPath, kSelf, vehicle,
+                                            [this, i](const msg::Path& m, const dds::MessageInfo&) { on_path(i, m); });
     // Best effort: the summary must never pace the loop (a lost sample only narrows the RMS).
-    io.tracking_sub = node_.create_subscription<msg::TrackingStatus>(
-        ns + "/control/tracking", dds::QosPreset::sensor(),
+    io.tracking_sub = node_.create_subscription(
+        dds::topics::kTracking, kSelf, vehicle,
         [this, i](const msg::TrackingStatus& m, const dds::MessageInfo&) { on_tracking(i, m); });
   }
   if (params_.model == VehicleModel::kFixedWing &&

@@ -15,13 +15,15 @@ config::Schema topic_schema()
                         "  list              topics, types, publisher and subscriber counts\n"
                         "  echo TOPIC        print each message's fields (YAML; --csv; --once)\n"
                         "  hz TOPIC          receive rate, min/max/std dev of the period\n"
-                        "  info TOPIC        type, and node and QoS of each endpoint");
+                        "  info TOPIC        type, and node and QoS of each endpoint\n"
+                        "  contract          the topic contract: every topic of the system, its type, QoS,\n"
+                        "                    writers and readers (a Markdown table, docs/design/services.md)");
 }
 
 config::CommandLine TopicFlags::command_line()
 {
   config::CommandLine cl;
-  cl.allow_positional("COMMAND [TOPIC]", "list | echo TOPIC | hz TOPIC | info TOPIC", &positional, 1, 2);
+  cl.allow_positional("COMMAND [TOPIC]", "list | echo TOPIC | hz TOPIC | info TOPIC | contract", &positional, 1, 2);
   cl.add_switch("--once", "echo: print one message, then exit", &once);
   cl.add_switch("--csv", "echo: one CSV line per message (a header line first)", &csv);
   cl.add_option("--count", "N", "echo: exit after N messages", &count);
@@ -72,10 +74,13 @@ TopicCommand TopicFlags::command(const std::string& ns) const
   else if (verb == "echo") c.verb = TopicCommand::Verb::kEcho;
   else if (verb == "hz") c.verb = TopicCommand::Verb::kHz;
   else if (verb == "info") c.verb = TopicCommand::Verb::kInfo;
-  else throw InputError(kWhere, "COMMAND", 0, "unknown command '" + verb + "' (list, echo, hz, info)");
-  const bool wants_topic = c.verb != TopicCommand::Verb::kList;
+  else if (verb == "contract")
+    c.verb = TopicCommand::Verb::kContract;
+  else
+    throw InputError(kWhere, "COMMAND", 0, "unknown command '" + verb + "' (list, echo, hz, info, contract)");
+  const bool wants_topic = c.verb != TopicCommand::Verb::kList && c.verb != TopicCommand::Verb::kContract;
   if (wants_topic && positional.size() < 2) throw InputError(kWhere, "TOPIC", 0, verb + " needs a TOPIC");
-  if (!wants_topic && positional.size() > 1) throw InputError(kWhere, "TOPIC", 0, "list takes no TOPIC");
+  if (!wants_topic && positional.size() > 1) throw InputError(kWhere, "TOPIC", 0, verb + " takes no TOPIC");
   if (wants_topic) {
     try {
       c.topic = names::resolve_topic_name(positional[1], ns, "topic");

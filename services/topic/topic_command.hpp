@@ -11,7 +11,7 @@
 namespace curvetrack::topic {
 
 struct TopicCommand {
-  enum class Verb { kList, kEcho, kHz, kInfo };
+  enum class Verb { kList, kEcho, kHz, kInfo, kContract };
   Verb verb = Verb::kList;
   std::string topic;        // resolved ROS 2 name (echo, hz, info)
   std::string type_name;    // --type as a DDS type name: skip discovery of the type

@@ -9,6 +9,7 @@
 #include "dds/graph.hpp"
 #include "dds/raw_endpoint.hpp"
 #include "dds/shutdown.hpp"
+#include "dds/topics.hpp"
 #include "topic/topic_views.hpp"
 
 namespace curvetrack::topic {
@@ -143,6 +144,12 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
     cv.notify_all();
   };
   dds::QosPreset qos = dds::compatible_reader_qos(writers, 100);
+  // --type and no publisher yet: a topic of the contract is read as its services read it (a
+  // latched path written later still arrives, a best-effort stream matches).
+  if (const dds::topics::TopicSpec* entry = writers.empty() ? dds::topics::find(c.topic, type) : nullptr) {
+    qos = entry->qos;
+    qos.depth = 100;
+  }
   // hz measures the rate of new samples: a transient_local reader is sent the writers' history on
   // matching, a burst that read as ~60 Hz with a 0.000 s minimum on a 50 Hz durable topic.
   if (!echo) qos.durability = dds::QosPreset::Durability::kVolatile;
@@ -182,6 +189,9 @@ int run_topic(dds::Node& node, const TopicCommand& command, std::ostream& out, s
     case TopicCommand::Verb::kInfo: return run_list_or_info(node, command, out, err);
     case TopicCommand::Verb::kEcho:
     case TopicCommand::Verb::kHz: return run_echo_or_hz(node, command, out, err);
+    case TopicCommand::Verb::kContract:
+      out << dds::topics::markdown_table() << std::flush;
+      return 0;
   }
   return 1;
 }

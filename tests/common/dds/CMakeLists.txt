@@ -1,1 +1,1 @@
-curvetrack_add_gtest(test_dds SOURCES test_qos.cpp test_node.cpp test_sample_rejections.cpp test_type_names.cpp test_msg_text.cpp test_sample_rules.cpp test_hostile_samples.cpp DEPS curvetrack_dds curvetrack_test_process)
+curvetrack_add_gtest(test_dds SOURCES test_qos.cpp test_node.cpp test_topics.cpp test_sample_rejections.cpp test_type_names.cpp test_msg_text.cpp test_sample_rules.cpp test_hostile_samples.cpp DEPS curvetrack_dds curvetrack_test_process)

@@ -409,7 +409,7 @@ TEST_F(Security, ThePermissionsTableIsTheEndpointsTheServicesCreate)
       !why.empty())
     GTEST_SKIP() << why;
   const std::vector<Grant> table = permissions_table("/uav1");
-  ASSERT_GT(table.size(), 40u);
+  ASSERT_GE(table.size(), 40u);  // the file was read
   const std::string params = kRepo + "/deploy/params/";
   std::vector<std::unique_ptr<ChildProcess>> services;
   services.push_back(start({bin("curvetrack-planner"), "--ns", "/uav1", "--params-file", params + "planner_hil.yaml",

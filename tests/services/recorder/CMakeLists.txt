@@ -1,1 +1,1 @@
-curvetrack_add_gtest(test_recorder SOURCES test_recorder.cpp DEPS curvetrack_recorder_lib curvetrack_mcap curvetrack_test_process)
+curvetrack_add_gtest(test_recorder SOURCES test_recorder.cpp DEPS curvetrack_recorder_node curvetrack_recorder_lib curvetrack_mcap curvetrack_test_process)

@@ -10,6 +10,7 @@
 #include "curvetrack_msgs/msg_text.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "mcap/stream_reader.hpp"
+#include "recorder/recorder_node.hpp"
 #include "recorder/recorder_params.hpp"
 #include "recorder/recording_writer.hpp"
 #include "recorder/topic_filter.hpp"
@@ -17,6 +18,33 @@
 
 namespace curvetrack::recorder {
 namespace {
+
+// The depth noted in a channel's metadata: the contract's for its topics (by name and type, in
+// any namespace), else the depth of the preset the writer's QoS looks like.
+TEST(ContractDepth, FromTheTopicContractElseByTheWritersQos)
+{
+  const dds::QosPreset volatile_reliable = dds::QosPreset::reliable(0);
+  const dds::QosPreset durable = dds::QosPreset::reliable_durable(0);
+  EXPECT_EQ(contract_depth("/uav1/state", "curvetrack_msgs::msg::dds_::VehicleState_", durable), 10);
+  EXPECT_EQ(contract_depth("/uav1/control/command", "curvetrack_msgs::msg::dds_::ControlCommand_", durable), 10);
+  EXPECT_EQ(contract_depth("/uav2/sensors/imu", "curvetrack_msgs::msg::dds_::Imu_", volatile_reliable), 5);
+  EXPECT_EQ(contract_depth("/uav1/sim/truth", "curvetrack_msgs::msg::dds_::SimTruth_", volatile_reliable), 5);
+  EXPECT_EQ(contract_depth("/uav1/control/tracking", "curvetrack_msgs::msg::dds_::TrackingStatus_", volatile_reliable),
+            5);
+  EXPECT_EQ(contract_depth("/uav1/learning/samples", "curvetrack_msgs::msg::dds_::IrlSample_", volatile_reliable),
+            1000);
+  EXPECT_EQ(contract_depth("/uav1/mission/path", "curvetrack_msgs::msg::dds_::Path_", durable), 1);
+  EXPECT_EQ(contract_depth("/clock", "curvetrack_msgs::msg::dds_::Clock_", durable), 1);
+  EXPECT_EQ(contract_depth("/learner/status", "curvetrack_msgs::msg::dds_::LearnerStatus_", volatile_reliable), 10);
+  // Not in the contract: by the writer's QoS.
+  const std::string foreign = "std_msgs::msg::dds_::String_";
+  EXPECT_EQ(contract_depth("/chatter", foreign, durable), 1);
+  EXPECT_EQ(contract_depth("/chatter", foreign, dds::QosPreset::sensor()), 5);
+  EXPECT_EQ(contract_depth("/chatter", foreign, volatile_reliable), 10);
+  // A name of the contract with another type is not the contract's topic.
+  EXPECT_EQ(contract_depth("/uav1/learning/samples", foreign, volatile_reliable), 10);
+  EXPECT_EQ(contract_depth("/uav1/my/sensors/baro", "curvetrack_msgs::msg::dds_::Airspeed_", volatile_reliable), 10);
+}
 
 TEST(TopicFilter, Wildcards)
 {

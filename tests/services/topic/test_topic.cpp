@@ -120,6 +120,8 @@ TEST(TopicCommand, ParsesVerbsTopicsAndRefusesBadInput)
   EXPECT_THROW(command({"frob"}), InputError);
   EXPECT_THROW(command({"echo"}), InputError);
   EXPECT_THROW(command({"list", "/a"}), InputError);
+  EXPECT_EQ(command({"contract"}).verb, TopicCommand::Verb::kContract);
+  EXPECT_THROW(command({"contract", "/a"}), InputError);
   EXPECT_THROW(command({"echo", "/a//b"}), InputError);
   EXPECT_THROW(command({"echo", "/a", "--count", "0"}), InputError);
   EXPECT_THROW(command({"echo", "/a", "--once", "--count", "3"}), InputError);
