@@ -30,7 +30,8 @@ void EpisodeAir::validate() const
   if (!(std::isfinite(wind_min) && std::isfinite(wind_max) && wind_min >= 0.0 && wind_max >= wind_min &&
         wind_max <= 40.0))
     throw std::invalid_argument("episode air: need 0 <= wind_min <= wind_max <= 40 m/s");
-  if (gusts > 2) throw std::invalid_argument("episode air: gusts must be 0 (none), 1 (light) or 2 (moderate)");
+  if (gusts > msg::SimCommand_Constants::GUSTS_MODERATE)
+    throw std::invalid_argument("episode air: gusts must be GUSTS_NONE, GUSTS_LIGHT or GUSTS_MODERATE (0, 1, 2)");
 }
 
 void EpisodeScheduler::set_air(std::optional<EpisodeAir> air)

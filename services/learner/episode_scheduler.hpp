@@ -37,7 +37,7 @@ namespace curvetrack::learner {
 struct EpisodeAir {
   double wind_min = 0.0;   // [m/s]
   double wind_max = 0.0;   // [m/s]
-  std::uint8_t gusts = 0;  // SimCommand.gusts: 0 none, 1 light, 2 moderate
+  std::uint8_t gusts = 0;  // SimCommand.gusts: SimCommand_Constants::GUSTS_*
   void validate() const;   // throws std::invalid_argument
 };
 

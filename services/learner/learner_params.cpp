@@ -164,7 +164,8 @@ LearnerParams LearnerParams::from(const config::ParameterSet& p)
     air.wind_min = wind[0];
     air.wind_max = wind[1];
     const std::string g = p.get_string("episode_gusts");
-    air.gusts = g == "light" ? 1 : g == "moderate" ? 2 : 0;
+    namespace codes = curvetrack_msgs::msg::SimCommand_Constants;
+    air.gusts = g == "light" ? codes::GUSTS_LIGHT : g == "moderate" ? codes::GUSTS_MODERATE : codes::GUSTS_NONE;
     l.episode_air = air;
   } else if (!p.is_default("episode_gusts")) {
     throw p.error("episode_gusts", "only applies with episode_wind");

@@ -141,7 +141,7 @@ TEST(EpisodeScheduler, ResetsAreSeededAcknowledgedAndEnded)
   const auto first = a.due(t0);
   ASSERT_EQ(first.size(), 1u);
   const msg::SimCommand& c = first.front();
-  EXPECT_EQ(c.kind(), 1);
+  EXPECT_EQ(c.kind(), msg::SimCommand_Constants::KIND_RESET_FRENET);
   EXPECT_EQ(c.vehicle(), "/uav1");
   EXPECT_EQ(c.episode(), 1u);
   EXPECT_EQ(c.path_id(), 1u);
@@ -437,13 +437,13 @@ TEST(EpisodeScheduler, WithEpisodeAirEachResetFollowsAWindOfItsStartAndRepeatsAf
   const auto first = a.due(t0);
   ASSERT_EQ(first.size(), 2u);
   const msg::SimCommand& wind = first[0];
-  EXPECT_EQ(wind.kind(), 4);  // SET_WIND before the reset
-  EXPECT_EQ(first[1].kind(), 1);
+  EXPECT_EQ(wind.kind(), msg::SimCommand_Constants::KIND_SET_WIND);  // before the reset
+  EXPECT_EQ(first[1].kind(), msg::SimCommand_Constants::KIND_RESET_FRENET);
   EXPECT_EQ(wind.vehicle(), "/uav1");
   const double speed = std::hypot(wind.wind_x(), wind.wind_y());
   EXPECT_GE(speed, 1.0);
   EXPECT_LE(speed, 3.0);
-  EXPECT_EQ(wind.gusts(), 1);
+  EXPECT_EQ(wind.gusts(), msg::SimCommand_Constants::GUSTS_LIGHT);
   EXPECT_NE(wind.seed(), 0u);
   // Unacknowledged: both are sent again, unchanged.
   const auto retry = a.due(t0 + std::chrono::milliseconds(1500));

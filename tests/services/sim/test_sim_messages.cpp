@@ -32,7 +32,7 @@ TEST(SimMessages, TruthAndPerfectStateCarryTheTruthAndTheStamp)
   EXPECT_EQ(s.v(), 19.0);
   EXPECT_EQ(s.psi_rate(), 0.1);
   EXPECT_DOUBLE_EQ(s.ground_speed(), 5.0);
-  EXPECT_EQ(s.status(), 0);
+  EXPECT_EQ(s.status(), curvetrack_msgs::msg::VehicleState_Constants::STATUS_OK);
 }
 
 TEST(SimMessages, SensorStampsRoundToTheNanosecond)
@@ -51,15 +51,15 @@ TEST(SimMessages, SimCommandFieldsMapOneToOne)
   m.episode(9);
   m.s0(12.0);
   m.y_e(-3.0);
-  m.gusts(2);
+  m.gusts(curvetrack_msgs::msg::SimCommand_Constants::GUSTS_MODERATE);
   m.seed(77);
   const SimCommandData c = from_msg(m);
-  EXPECT_EQ(c.kind, 1);
+  EXPECT_EQ(c.kind, curvetrack_msgs::msg::SimCommand_Constants::KIND_RESET_FRENET);
   EXPECT_EQ(c.vehicle, "/uav2");
   EXPECT_EQ(c.episode, 9u);
   EXPECT_EQ(c.s0, 12.0);
   EXPECT_EQ(c.y_e, -3.0);
-  EXPECT_EQ(c.gusts, 2);
+  EXPECT_EQ(c.gusts, curvetrack_msgs::msg::SimCommand_Constants::GUSTS_MODERATE);
   EXPECT_EQ(c.seed, 77u);
 }
 
