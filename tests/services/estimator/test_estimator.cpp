@@ -265,7 +265,7 @@ TEST(Estimator, StateMessageCarriesCovarianceAndStatus)
   EXPECT_EQ(m.x(), 3.0);
   EXPECT_EQ(m.covariance()[0], 2.5);
   EXPECT_EQ(m.covariance()[48], 0.1);
-  EXPECT_EQ(m.status(), 1);
+  EXPECT_EQ(m.status(), curvetrack_msgs::msg::VehicleState_Constants::STATUS_DEGRADED);
 }
 
 TEST(Estimator, SensorMessagesBecomeMeasurementsStampedInSeconds)
