@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -125,11 +126,39 @@ Onboard read_onboard(const std::string& file)
   return o;
 }
 
+// The pass mark of every fault: from the controller's first command on, every state the onboard
+// loop produced got its command, whatever the link did.
+::testing::AssertionResult onboard_loop_complete(const Onboard& o, std::size_t min_states)
+{
+  if (o.states.size() <= min_states)
+    return ::testing::AssertionFailure() << "the onboard recording holds too little of the flight: " << o.states.size()
+                                         << " states";
+  if (o.first >= o.states.size()) return ::testing::AssertionFailure() << "no state got a command";
+  if (o.without != 0)
+    return ::testing::AssertionFailure() << o.without << " states without a command after the first command (state "
+                                         << o.first << "), of " << o.states.size() << ":" << o.which;
+  return ::testing::AssertionSuccess();
+}
+
+// The largest value read_counter() returns while the flight runs (the counters of a namespace
+// the launcher deletes at the end of the flight), read every 200 ms for at most 120 s.
+long long max_while_running(ChildProcess& flight, const std::function<long long()>& read_counter)
+{
+  long long most = 0;
+  for (auto deadline = std::chrono::steady_clock::now() + 120s;
+       flight.running() && std::chrono::steady_clock::now() < deadline;) {
+    most = std::max(most, read_counter());
+    std::this_thread::sleep_for(200ms);
+  }
+  return most;
+}
+
 // The ground recording: messages per topic, and the receive time of the first vehicle state
 // received at or after t_ns (the ground's own topics, e.g. the planner's diagnostics, do not count).
 struct Ground {
   std::map<std::string, std::size_t> count;
   std::uint64_t first_state_after = 0;
+  std::size_t n(const std::string& topic) const { return count.count(topic) ? count.at(topic) : 0u; }
 };
 
 Ground read_ground(const std::string& file, std::uint64_t t_ns = 0)
@@ -223,32 +252,22 @@ TEST_P(LinkLoss, OnTheGroundLinkCostsTheOnboardLoopNoControlStep)
          "}\n";
   ASSERT_EQ(std::system(("ip netns exec " + vehicle + " nft -f " + dir + "/loss.nft").c_str()), 0)
       << flight->describe();
-  // The drop counters, read until the launcher deletes the namespace at the end of the flight.
-  long long dropped = 0;
-  for (auto deadline = std::chrono::steady_clock::now() + 120s;
-       flight->running() && std::chrono::steady_clock::now() < deadline;) {
-    dropped = std::max(dropped, dropped_packets(vehicle));
-    std::this_thread::sleep_for(200ms);
-  }
+  const long long dropped = max_while_running(*flight, [&] { return dropped_packets(vehicle); });
   EXPECT_GT(dropped, 0) << "the rules dropped nothing: no fault was made";
   ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
   EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");
-  ASSERT_GT(o.states.size(), 500u) << "the onboard recording holds too little of a 20 s flight at 50 Hz";
-  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
-  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
-                           << o.states.size() << ":" << o.which;
+  EXPECT_TRUE(onboard_loop_complete(o, 500));  // of a 20 s flight at 50 Hz
   // The ground recording is a complete file; what it holds of the flight is a figure, not a pass mark.
   const Ground g = read_ground(dir + "/ground.mcap");
-  EXPECT_EQ(g.count.count("/uav1/mission/path") ? g.count.at("/uav1/mission/path") : 0u, 1u);
-  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
+  EXPECT_EQ(g.n("/uav1/mission/path"), 1u);
   std::cout << "[ figures ] " << percent << " % loss on the link: at least " << dropped
             << " packets dropped; onboard: " << o.states.size() << " states, the first " << o.first
             << " before the controller's first command, " << o.without << " uncommanded after it, " << o.commands.size()
             << " commanded, " << o.safe << " safe-mode commands, " << o.truth
-            << " truth; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state") << " states, "
-            << n("/uav1/control/command") << " commands\n";
+            << " truth; ground recording: " << g.n("/uav1/sim/truth") << " truth, " << g.n("/uav1/state") << " states, "
+            << g.n("/uav1/control/command") << " commands\n";
   std::filesystem::remove_all(dir);
 }
 
@@ -288,28 +307,19 @@ TEST(LinkFaults, A64KbitLinkCostsTheOnboardLoopNoControlStep)
                     .c_str()),
             0)
       << flight->describe();
-  long long throttled = 0;
-  for (auto deadline = std::chrono::steady_clock::now() + 120s;
-       flight->running() && std::chrono::steady_clock::now() < deadline;) {
-    throttled = std::max(throttled, tbf_throttled(vehicle));
-    std::this_thread::sleep_for(200ms);
-  }
+  const long long throttled = max_while_running(*flight, [&] { return tbf_throttled(vehicle); });
   EXPECT_GT(throttled, 0) << "the token bucket held nothing back: no fault was made";
   ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");
-  ASSERT_GT(o.states.size(), 500u) << "the onboard recording holds too little of a 20 s flight at 50 Hz";
-  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
-  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
-                           << o.states.size() << ":" << o.which;
+  EXPECT_TRUE(onboard_loop_complete(o, 500));  // of a 20 s flight at 50 Hz
   const Ground g = read_ground(dir + "/ground.mcap");
-  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
-  EXPECT_EQ(n("/uav1/mission/path"), 1u);
+  EXPECT_EQ(g.n("/uav1/mission/path"), 1u);
   std::cout << "[ figures ] 64 kbit/s link: " << throttled
             << " packets dropped or held (drops + overlimits); onboard: " << o.states.size() << " states, the first "
             << o.first << " before the controller's first command, " << o.without << " uncommanded after it, " << o.safe
-            << " safe-mode commands; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state")
-            << " states, " << n("/uav1/control/command") << " commands\n";
+            << " safe-mode commands; ground recording: " << g.n("/uav1/sim/truth") << " truth, " << g.n("/uav1/state")
+            << " states, " << g.n("/uav1/control/command") << " commands\n";
   std::filesystem::remove_all(dir);
 }
 
@@ -339,17 +349,13 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");
-  ASSERT_GT(o.states.size(), 1000u) << "the onboard recording holds too little of a 30 s flight at 50 Hz";
-  ASSERT_LT(o.first, o.states.size()) << "no state got a command";
-  EXPECT_EQ(o.without, 0u) << "states without a command after the first command (state " << o.first << "), of "
-                           << o.states.size() << ":" << o.which;
+  EXPECT_TRUE(onboard_loop_complete(o, 1000));  // of a 30 s flight at 50 Hz
   const Ground g = read_ground(dir + "/ground.mcap", up_ns);
   ASSERT_GT(g.first_state_after, 0u) << "the ground got no vehicle state after the link came back";
   // During the cut nothing of the vehicle arrives (a sample received then would mean no cut was made).
   const Ground during = read_ground(dir + "/ground.mcap", down_ns + 1'000'000'000ULL);
   EXPECT_GE(during.first_state_after, up_ns) << "the ground got vehicle states during the cut";
-  const auto n = [&](const char* topic) { return g.count.count(topic) ? g.count.at(topic) : 0u; };
-  EXPECT_EQ(n("/uav1/mission/path"), 1u);
+  EXPECT_EQ(g.n("/uav1/mission/path"), 1u);
   // The cut is visible in the ground recording as a gap of about its length in the vehicle's streams.
   const curvetrack::metrics::Gaps state_gaps = topic_gaps(dir + "/ground.mcap", "/uav1/state");
   EXPECT_GE(state_gaps.gaps, 1u);
@@ -365,8 +371,8 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
             << static_cast<double>(g.first_state_after - up_ns) * 1e-9
             << " s after the link came back; onboard: " << o.states.size() << " states, the first " << o.first
             << " before the controller's first command, " << o.without << " uncommanded after it, " << o.safe
-            << " safe-mode commands; ground recording: " << n("/uav1/sim/truth") << " truth, " << n("/uav1/state")
-            << " states, " << n("/uav1/control/command") << " commands, " << n("/uav1/sensors/imu") << " imu, "
-            << n("/uav1/control/tracking") << " tracking\n";
+            << " safe-mode commands; ground recording: " << g.n("/uav1/sim/truth") << " truth, " << g.n("/uav1/state")
+            << " states, " << g.n("/uav1/control/command") << " commands, " << g.n("/uav1/sensors/imu") << " imu, "
+            << g.n("/uav1/control/tracking") << " tracking\n";
   std::filesystem::remove_all(dir);
 }
