@@ -1,20 +1,34 @@
 #include "dds/endpoint.hpp"
 
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/Guid.h>
 
 #include <functional>
 #include <stdexcept>
 
 #include "dds/endpoint_listeners.hpp"
+#include "dds/guid_text.hpp"
 #include "dds/node_core.hpp"
 #include "service/log.hpp"
 
 namespace curvetrack::dds {
 
 namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+// The participant of the remote endpoint a match status names (its handle is its GUID).
+std::string remote_participant(const fdds::InstanceHandle_t& handle)
+{
+  eprosima::fastrtps::rtps::GUID_t guid;
+  eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
+  return detail::guid_prefix_text(guid.guidPrefix);
+}
+
+}  // namespace
 
 std::string EndpointStatus::last_incompatible_policy() const
 {
@@ -28,11 +42,23 @@ bool EndpointStatus::wait_for_matched(size_t n, std::chrono::milliseconds timeou
   return changed_.wait_for(lock, timeout, [&] { return matched_.load() >= n; });
 }
 
-void EndpointStatus::on_matched_changed(int current_count)
+bool EndpointStatus::matched_with(const std::string& participant) const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return matched_participants_.count(participant) > 0;
+}
+
+void EndpointStatus::on_matched_changed(int current_count, int change, const std::string& remote_participant)
 {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_.store(current_count < 0 ? 0 : static_cast<size_t>(current_count));
+    if (change > 0) {
+      matched_participants_.insert(remote_participant);
+    } else if (change < 0) {
+      const auto at = matched_participants_.find(remote_participant);
+      if (at != matched_participants_.end()) matched_participants_.erase(at);
+    }
   }
   changed_.notify_all();
 }
@@ -138,7 +164,8 @@ StatusWriterListener::StatusWriterListener(std::shared_ptr<EndpointStatus> statu
 
 void StatusWriterListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& info)
 {
-  status_->on_matched_changed(info.current_count);
+  status_->on_matched_changed(info.current_count, info.current_count_change,
+                              remote_participant(info.last_subscription_handle));
 }
 
 void StatusWriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s)
@@ -156,7 +183,8 @@ StatusReaderListener::StatusReaderListener(std::shared_ptr<EndpointStatus> statu
 
 void StatusReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& info)
 {
-  status_->on_matched_changed(info.current_count);
+  status_->on_matched_changed(info.current_count, info.current_count_change,
+                              remote_participant(info.last_publication_handle));
 }
 
 void StatusReaderListener::on_requested_incompatible_qos(fdds::DataReader*,

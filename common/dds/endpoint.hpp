@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "dds/qos.hpp"
@@ -54,15 +55,21 @@ class EndpointStatus {
 
   // Waits until at least n remote endpoints are matched. False on timeout.
   bool wait_for_matched(size_t n, std::chrono::milliseconds timeout) const;
+  // Whether a remote endpoint of this participant (its GUID prefix as Graph gives it,
+  // DiscoveredEndpoint::participant) is matched now. Discovery is not matching: a writer seen in
+  // the graph may not have matched yet (with security, each pair of participants handshakes first).
+  bool matched_with(const std::string& participant) const;
 
-  // Called from the middleware's listener threads.
-  void on_matched_changed(int current_count);
+  // Called from the middleware's listener threads: the match count now, and the remote endpoint
+  // that matched (change > 0) or went (change < 0).
+  void on_matched_changed(int current_count, int change, const std::string& remote_participant);
   void on_incompatible(const std::string& policy);
 
  private:
   std::atomic<size_t> matched_{0};
   std::atomic<uint64_t> incompatible_{0};
   mutable std::mutex mutex_;
+  std::multiset<std::string> matched_participants_;  // one entry per matched remote endpoint
   mutable std::condition_variable changed_;
   std::string last_policy_;
 };

@@ -10,12 +10,12 @@
 
 #include <algorithm>
 #include <condition_variable>
-#include <cstdio>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <tuple>
 
+#include "dds/guid_text.hpp"
 #include "dds/node_core.hpp"
 #include "names/names.hpp"
 
@@ -25,28 +25,6 @@ namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
-
-std::string prefix_text(const rtps::GuidPrefix_t& prefix)
-{
-  std::string out;
-  char buf[4];
-  for (std::size_t i = 0; i < rtps::GuidPrefix_t::size; ++i) {
-    std::snprintf(buf, sizeof buf, "%02x", static_cast<unsigned>(prefix.value[i]));
-    if (i) out += '.';
-    out += buf;
-  }
-  return out;
-}
-
-std::string guid_text(const rtps::GUID_t& guid)
-{
-  std::string out = prefix_text(guid.guidPrefix) + "|";
-  for (std::size_t i = 0; i < rtps::EntityId_t::size; ++i) {
-    if (i) out += '.';
-    out += std::to_string(static_cast<unsigned>(guid.entityId.value[i]));
-  }
-  return out;
-}
 
 std::string ros_topic_of(const std::string& dds_topic)
 {
@@ -91,7 +69,7 @@ class Graph::Impl : public fdds::DomainParticipantListener {
 
   void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override
   {
-    const std::string id = prefix_text(info.info.m_guid.guidPrefix);
+    const std::string id = detail::guid_prefix_text(info.info.m_guid.guidPrefix);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
@@ -157,8 +135,8 @@ class Graph::Impl : public fdds::DomainParticipantListener {
   {
     DiscoveredEndpoint e;
     e.kind = kind;
-    e.guid = guid_text(proxy.guid());
-    e.participant = prefix_text(proxy.guid().guidPrefix);
+    e.guid = detail::guid_text(proxy.guid());
+    e.participant = detail::guid_prefix_text(proxy.guid().guidPrefix);
     e.dds_topic = proxy.topicName().to_string();
     e.topic = ros_topic_of(e.dds_topic);
     e.type_name = proxy.typeName().to_string();
@@ -199,7 +177,10 @@ bool Graph::wait_for_change(std::uint64_t seen, std::chrono::milliseconds timeou
   return impl_->wait_for_change(seen, timeout);
 }
 
-std::string Graph::participant_id(const Node& node) { return prefix_text(node.participant()->guid().guidPrefix); }
+std::string Graph::participant_id(const Node& node)
+{
+  return detail::guid_prefix_text(node.participant()->guid().guidPrefix);
+}
 
 QosPreset compatible_reader_qos(const std::vector<DiscoveredEndpoint>& writers, std::int32_t depth)
 {

@@ -1,4 +1,4 @@
-// The QoS presets of the topic contract (ARCHITECTURE.md), one place to map them onto Fast DDS.
+// The QoS presets of the topic contract (common/dds/topics.hpp), one place to map them onto Fast DDS.
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>

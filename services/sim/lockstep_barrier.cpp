@@ -2,7 +2,8 @@
 
 namespace curvetrack::sim {
 
-LockstepBarrier::LockstepBarrier(std::size_t vehicles, Clock::duration timeout) : vehicles_(vehicles), timeout_(timeout)
+LockstepBarrier::LockstepBarrier(std::size_t vehicles, Clock::duration timeout)
+    : vehicles_(vehicles), timeout_(timeout), first_timeout_(timeout)
 {}
 
 void LockstepBarrier::open(std::int64_t stamp_ns, const std::vector<Expectation>& expectations)
@@ -57,7 +58,7 @@ LockstepBarrier::StepCommands LockstepBarrier::claim()
 void LockstepBarrier::restart_timeout(Clock::time_point now)
 {
   watched_ = serial_;
-  deadline_ = now + timeout_;
+  deadline_ = now + step_timeout();
 }
 
 LockstepBarrier::Verdict LockstepBarrier::poll(Clock::time_point now, bool stopping)

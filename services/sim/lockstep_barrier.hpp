@@ -4,7 +4,8 @@
 // stepped: not paused, not crashed) and the vehicle's current episode. Its outputs then go out; the
 // step is released once
 //   * every awaited command arrived and the outputs are delivered (all written), or
-//   * the step timed out: `timeout` of wall time passed without the step being released, counted
+//   * the step timed out: `timeout` of wall time (the first step: first_step_timeout, if set)
+//     passed without the step being released, counted
 //     from when it was opened, delivered after a throttled write, or seen advanced by the main
 //     thread (restart_timeout / poll); each awaited vehicle without a command is counted once as
 //     a timeout and keeps its last command, or
@@ -59,6 +60,11 @@ class LockstepBarrier {
   };
 
   LockstepBarrier(std::size_t vehicles, Clock::duration timeout);
+  // The first step's timeout (before the first open()): its command can come later than the
+  // others', from a controller still getting its mission.
+  void set_first_step_timeout(Clock::duration timeout) { first_timeout_ = timeout; }
+  // The timeout of the open step (of the first one, of the others).
+  Clock::duration step_timeout() const { return serial_ <= 1 ? first_timeout_ : timeout_; }
 
   // A new step, its outputs not written yet. expectations: one per vehicle.
   void open(std::int64_t stamp_ns, const std::vector<Expectation>& expectations);
@@ -103,6 +109,7 @@ class LockstepBarrier {
   };
   std::vector<Slot> vehicles_;
   Clock::duration timeout_;
+  Clock::duration first_timeout_;
   std::int64_t stamp_ns_ = -1;
   bool step_open_ = false;
   bool delivering_ = false;  // the open step's outputs are being written: no command releases it yet

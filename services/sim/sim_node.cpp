@@ -1,5 +1,6 @@
 #include "sim/sim_node.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -210,7 +211,10 @@ void SimNode::on_tracking(std::size_t i, const msg::TrackingStatus& m)
 void SimNode::wait_for_recorder(const std::chrono::steady_clock::time_point& deadline)
 {
   // The recorder subscribes to a topic when it discovers its writer. Wait until the named node
-  // has a reader on each loop topic it is to record, so the recording starts at step 0.
+  // reads each topic it is to record, so the recording starts at step 0: on the sim's own topics
+  // until the recorder's reader has matched this writer (discovery alone is not enough: with
+  // security each pair of participants handshakes before its endpoints match), on the others
+  // (commands, tracking, the mission) until its reader exists, i.e. it found their writer.
   const std::string& wanted = params_.wait_for_recorder;
   auto is_recorder = [&](const std::string& node) {
     if (wanted.front() == '/') return node == wanted;
@@ -218,28 +222,45 @@ void SimNode::wait_for_recorder(const std::chrono::steady_clock::time_point& dea
            (node.size() > wanted.size() + 1 &&
             node.compare(node.size() - wanted.size() - 1, std::string::npos, "/" + wanted) == 0);
   };
+  auto own_writer = [](const VehicleIo& io, const std::string& relative) -> const dds::WriterEndpoint* {
+    if (relative == "sim/truth") return io.truth.get();
+    if (relative == "sim/episode") return io.episode_pub.get();
+    if (relative == "state") return io.state.get();
+    if (relative == "sensors/gnss") return io.gnss.get();
+    if (relative == "sensors/imu") return io.imu.get();
+    if (relative == "sensors/airspeed") return io.airspeed.get();
+    return nullptr;
+  };
   dds::Graph graph(node_);
   std::vector<std::string> missing;
   for (;;) {
     const std::uint64_t seen = graph.generation();
-    std::set<std::string> read;
+    std::set<std::string> read, recorders;
     for (const auto& e : graph.endpoints())
-      if (e.kind == dds::DiscoveredEndpoint::Kind::kReader && is_recorder(e.node)) read.insert(e.topic);
+      if (e.kind == dds::DiscoveredEndpoint::Kind::kReader && is_recorder(e.node)) {
+        read.insert(e.topic);
+        recorders.insert(e.participant);
+      }
     missing.clear();
     for (const auto& io : io_)
       for (const std::string& relative : params_.recorder_topics) {
         const std::string topic = io->ns + "/" + relative;
-        if (!read.count(topic)) missing.push_back(topic);
+        bool reads = read.count(topic) > 0;
+        if (const dds::WriterEndpoint* writer = own_writer(*io, relative); reads && writer)
+          reads = std::any_of(recorders.begin(), recorders.end(),
+                              [&](const std::string& p) { return writer->status().matched_with(p); });
+        if (!reads) missing.push_back(topic);
       }
     if (missing.empty() || dds::Shutdown::requested()) break;
     if (Clock::now() >= deadline) {
       std::string topics;
       for (const auto& t : missing) topics += " " + t;
-      service::log::warn() << "recorder '" << wanted << "' has no reader on" << topics
+      service::log::warn() << "recorder '" << wanted << "' does not read" << topics
                            << " within startup_timeout; starting anyway (the recording may lack the first steps)";
       return;
     }
-    graph.wait_for_change(seen, std::chrono::milliseconds(100));
+    // A match is no graph change: poll it too.
+    graph.wait_for_change(seen, std::chrono::milliseconds(20));
   }
 }
 
@@ -257,6 +278,7 @@ void SimNode::wait_for_peers()
     }
     return false;
   };
+  bool all_matched = true;
   for (std::size_t i = 0; i < io_.size(); ++i) {
     VehicleIo& io = *io_[i];
     bool ok = matched([&](auto t) { return io.command_sub->wait_for_publishers(1, t); });
@@ -276,7 +298,15 @@ void SimNode::wait_for_peers()
     if (!ok) {
       service::log::warn() << sim_.vehicle_name(i) << ": peers not all matched within startup_timeout; starting anyway";
     }
+    all_matched = all_matched && ok;
     if (dds::Shutdown::requested()) return;
+  }
+  // The loop's peers are there, but a controller may still be getting its mission (from another
+  // participant; with security after its own handshake with it): step 0 waits for its command up
+  // to startup_timeout, not lockstep_timeout, so that it flies the command a quick start would.
+  if (all_matched && params_.startup_timeout > params_.lockstep_timeout) {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    barrier_.set_first_step_timeout(wall_duration(params_.startup_timeout));
   }
   if (!params_.wait_for_recorder.empty()) wait_for_recorder(deadline);
   // These were the writers' sides of discovery; a reader accepts samples once its side has matched
@@ -502,7 +532,8 @@ int SimNode::run_lockstep()
         service::log::warn_once("sim:timeout:" + ns,
                                 "lockstep timeout: no " + ns + "/control/command for the step at t = " +
                                     std::to_string(static_cast<double>(barrier_.stamp_ns()) * 1e-9) + " s within " +
-                                    std::to_string(params_.lockstep_timeout) + " s; stepping with the last command");
+                                    std::to_string(std::chrono::duration<double>(barrier_.step_timeout()).count()) +
+                                    " s; stepping with the last command");
       }
     const auto commands = barrier_.claim();
     lock.unlock();

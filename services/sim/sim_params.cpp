@@ -112,8 +112,8 @@ config::Schema SimParams::schema()
       .range(-1000.0, 10000.0);
   s.add_bool("stop_when_all_crashed", d.stop_when_all_crashed, "end the run once every vehicle has crashed");
   s.add_string("wait_for_recorder", d.wait_for_recorder,
-               "lockstep: before step 0 also wait until this node (e.g. recorder) has a reader on every topic of the "
-               "loop it records (sim/truth at least); \"\" = do not wait");
+               "lockstep: before step 0 also wait until this node (e.g. recorder) reads every topic of the loop it "
+               "records: its readers of the sim's topics matched, its others exist; \"\" = do not wait");
   s.add_string_list(
       "recorder_topics", d.recorder_topics,
       "with wait_for_recorder: the topics (relative to each vehicle's namespace) it must read before step 0");

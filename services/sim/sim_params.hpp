@@ -58,9 +58,11 @@ struct SimParams {
   // The ground: a vehicle at or below this altitude has crashed (stops, reported, ERROR).
   double floor_altitude = 0.0;        // [m]; the terrain is z = 0
   bool stop_when_all_crashed = true;  // end the run once every vehicle has crashed
-  // Lockstep start: also wait until this node (a recorder) reads every loop topic it records.
+  // Lockstep start: also wait until this node (a recorder) reads every loop topic it records
+  // (the sim's own: its reader matched; the others: its reader exists).
   std::string wait_for_recorder;  // node name, e.g. "recorder"; "" = do not wait
-  std::vector<std::string> recorder_topics{"sim/truth", "sim/episode", "state", "control/command", "control/tracking"};
+  std::vector<std::string> recorder_topics{"sim/truth",       "sim/episode",      "state",
+                                           "control/command", "control/tracking", "mission/path"};
   double map_radius = 100000.0;                // resets beyond |x| or |y| > this are refused [m]
   double max_wind = 40.0;                      // SET_WIND beyond this speed is refused [m/s]
   std::string summary_file;                    // "" = print only

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -188,12 +189,28 @@ bool ChildProcess::wait_for_output(const std::string& needle, std::chrono::milli
 std::string ChildProcess::output() const { return read_file(stdout_path_); }
 std::string ChildProcess::errors() const { return read_file(stderr_path_); }
 
+namespace {
+// The first and the last lines of a long output: a failure message that shows where a run began
+// and where it stopped (a CI log keeps only part of a long one).
+std::string head_and_tail(const std::string& text, std::size_t head = 40, std::size_t tail = 120)
+{
+  std::vector<std::size_t> starts{0};
+  for (std::size_t i = 0; i + 1 < text.size(); ++i)
+    if (text[i] == '\n') starts.push_back(i + 1);
+  if (starts.size() <= head + tail) return text;
+  const std::size_t cut_from = starts[head], cut_to = starts[starts.size() - tail];
+  return text.substr(0, cut_from) + "[... " + std::to_string(starts.size() - head - tail) + " lines ...]\n" +
+         text.substr(cut_to);
+}
+}  // namespace
+
 std::string ChildProcess::describe() const
 {
   std::string cmd;
   for (auto& a : argv_) cmd += a + " ";
   std::string status = exit_code_ ? "exited " + std::to_string(*exit_code_) : "running";
-  return "$ " + cmd + "\n[" + status + "]\n--- stdout ---\n" + output() + "--- stderr ---\n" + errors();
+  return "$ " + cmd + "\n[" + status + "]\n--- stderr ---\n" + head_and_tail(errors()) + "--- stdout ---\n" +
+         head_and_tail(output());
 }
 
 }  // namespace curvetrack::test

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/input_error.hpp"
+#include "dds/graph.hpp"
 #include "dds/node.hpp"
 #include "support/process.hpp"
 
@@ -99,6 +100,32 @@ TEST(Node, PublishesToItsOwnSubscriptionInBothStyles)
   EXPECT_GT(info.reception_timestamp_ns, 0);
   EXPECT_FALSE(take_sub->take(out));
   EXPECT_EQ(pub->published_count(), 1u);
+}
+
+// A writer knows which participants its readers belong to (Graph's ids): the sim waits on this
+// for the recorder's match, which discovery alone does not promise.
+TEST(Node, AnEndpointTellsWhichParticipantsItIsMatchedWith)
+{
+  Node writer_node(options("writer", "/loop"));
+  auto pub = writer_node.create_publisher<curvetrack_msgs::msg::Clock>("matched_test", QosPreset::reliable());
+  Node stranger(options("stranger", "/loop"));
+  const std::string reader_id = [&] {
+    Node reader_node(options("reader", "/loop"));
+    auto sub = reader_node.create_subscription<curvetrack_msgs::msg::Clock>("matched_test", QosPreset::reliable());
+    EXPECT_TRUE(pub->wait_for_subscribers(1, 5s));
+    EXPECT_TRUE(sub->wait_for_publishers(1, 5s));
+    std::string id = curvetrack::dds::Graph::participant_id(reader_node);
+    EXPECT_TRUE(pub->status().matched_with(id));
+    EXPECT_TRUE(sub->status().matched_with(curvetrack::dds::Graph::participant_id(writer_node)));
+    EXPECT_FALSE(pub->status().matched_with(curvetrack::dds::Graph::participant_id(stranger)));  // no reader there
+    return id;
+  }();
+  // The reader's participant is gone: so is the match.
+  for (auto until = std::chrono::steady_clock::now() + 5s;
+       pub->status().matched_with(reader_id) && std::chrono::steady_clock::now() < until;)
+    std::this_thread::sleep_for(10ms);
+  EXPECT_FALSE(pub->status().matched_with(reader_id));
+  EXPECT_EQ(pub->matched_count(), 0u);
 }
 
 TEST(Node, ASampleArrivingWhileItsSubscriptionIsBeingCreatedIsDelivered)

@@ -59,6 +59,19 @@ std::string command_output(const std::string& cmd)
   return out;
 }
 
+// The processes still running in the flight's namespaces, each with its state and the kernel
+// function it waits in: for the failure message of a flight that does not end.
+std::string still_running(const std::string& ground, const std::string& vehicle)
+{
+  std::string out;
+  for (const std::string& ns : {ground, vehicle})
+    out += "--- in " + ns + " ---\n" +
+           command_output("pids=$(ip netns pids " + ns +
+                          " 2>/dev/null | tr '\\n' ,); [ -n \"$pids\" ] && ps -o pid,stat,wchan:24,etime,args -p "
+                          "\"${pids%,}\"");
+  return out;
+}
+
 // Packets the rules dropped so far ("counter packets N bytes M ... drop"), summed; -1 if unreadable.
 long long dropped_packets(const std::string& ns)
 {
@@ -254,7 +267,7 @@ TEST_P(LinkLoss, OnTheGroundLinkCostsTheOnboardLoopNoControlStep)
       << flight->describe();
   const long long dropped = max_while_running(*flight, [&] { return dropped_packets(vehicle); });
   EXPECT_GT(dropped, 0) << "the rules dropped nothing: no fault was made";
-  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
+  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << still_running(ground, vehicle) << flight->describe();
   EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");
@@ -309,7 +322,7 @@ TEST(LinkFaults, A64KbitLinkCostsTheOnboardLoopNoControlStep)
       << flight->describe();
   const long long throttled = max_while_running(*flight, [&] { return tbf_throttled(vehicle); });
   EXPECT_GT(throttled, 0) << "the token bucket held nothing back: no fault was made";
-  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << flight->describe();
+  ASSERT_EQ(flight->wait_for_exit(30s), std::optional<int>(0)) << still_running(ground, vehicle) << flight->describe();
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");
   EXPECT_TRUE(onboard_loop_complete(o, 500));  // of a 20 s flight at 50 Hz
@@ -345,7 +358,7 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
   std::this_thread::sleep_for(10s);
   ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link up").c_str()), 0) << flight->describe();
   const std::uint64_t up_ns = wall_now_ns();
-  ASSERT_EQ(flight->wait_for_exit(120s), std::optional<int>(0)) << flight->describe();
+  ASSERT_EQ(flight->wait_for_exit(120s), std::optional<int>(0)) << still_running(ground, vehicle) << flight->describe();
   EXPECT_FALSE(std::filesystem::exists("/run/netns/" + vehicle) || std::filesystem::exists("/run/netns/" + ground));
 
   const Onboard o = read_onboard(dir + "/onboard.mcap");

@@ -90,6 +90,17 @@ bool same_sample(const std::vector<std::uint8_t>& x, const std::vector<std::uint
                      [](std::uint8_t b) { return b == 0; });
 }
 
+// The topics among `topics` of which the recorder had no matched writer when the sim started
+// (the launcher's output: "[recorder] matched T publishers N" before "curvetrack-sim: running").
+std::string recorder_unmatched_at_start(const std::string& output, const std::vector<std::string>& topics)
+{
+  const std::string before = output.substr(0, output.find("curvetrack-sim: running"));
+  std::string late;
+  for (const std::string& topic : topics)
+    if (before.find("[recorder] matched " + topic + " publishers") == std::string::npos) late += " " + topic;
+  return late;
+}
+
 // One keystore for the whole test program (made once: key generation is the slow part).
 class Security : public ::testing::Test {
  protected:
@@ -202,9 +213,26 @@ TEST_F(Security, SecureLockstepFlightIsThePlainFlightAndStrangersGetNothing)
       start({bin("curvetrack-topic"), "echo", "/uav1/state", "--count", "1", "--security", keystore()});
   ASSERT_TRUE(stranger_policy->wait_for_output("published Policy", 30s)) << stranger_policy->describe();
 
-  auto secure =
-      start({kLauncher, "--security", keystore(), flight, "duration:=10", "record:=" + dir() + "/secure.mcap"});
-  ASSERT_EQ(secure->wait_for_exit(240s), std::optional<int>(0)) << secure->describe();
+  // Fast DDS 2.9.1 can leave one pair of secure participants unmatched for seconds (a handshake
+  // or crypto token exchange that lags; seen about once in 12 runs with the strangers about): the
+  // sim sees the recorder's readers but cannot see whether they matched the other writers. A
+  // flight that started with a loop topic unmatched at the recorder is flown once more.
+  const std::vector<std::string> durable_topics{"/uav1/state", "/uav1/control/command", "/uav1/mission/path"};
+  std::unique_ptr<ChildProcess> secure;
+  for (int attempt = 1;; ++attempt) {
+    secure = start({kLauncher, "--security", keystore(), flight, "duration:=10", "record:=" + dir() + "/secure.mcap"});
+    ASSERT_EQ(secure->wait_for_exit(240s), std::optional<int>(0)) << secure->describe();
+    const std::string late = recorder_unmatched_at_start(
+        secure->output(), {"/uav1/sim/truth", "/uav1/state", "/uav1/control/command", "/uav1/mission/path"});
+    const auto plain_recorded = payloads(dir() + "/plain.mcap"), secure_recorded = payloads(dir() + "/secure.mcap");
+    const bool complete = std::all_of(durable_topics.begin(), durable_topics.end(), [&](const std::string& t) {
+      return secure_recorded.count(t) && plain_recorded.count(t) &&
+             secure_recorded.at(t).size() == plain_recorded.at(t).size();
+    });
+    if (complete || late.empty() || attempt == 2) break;
+    std::cout << "[ note ] the recorder had not matched" << late
+              << " when the secure flight started, and its recording is short: flown again\n";
+  }
   EXPECT_NE(secure->output().find("--security " + keystore()), std::string::npos) << secure->output();
 
   // The authenticated reader got a state during the flight; the stranger, started before it, none.

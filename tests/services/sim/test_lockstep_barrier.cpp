@@ -207,3 +207,23 @@ TEST(LockstepBarrier, TheCommandsOfAStepDoNotDependOnTheOrderOfTheReplies)
   EXPECT_EQ(a, fly({2, 3, 1, 0}, false));
   EXPECT_EQ(a[2][1], std::make_pair(21.0, -0.02));
 }
+
+TEST(LockstepBarrier, TheFirstStepWaitsItsOwnTimeoutAndTheNextStepsTheUsualOne)
+{
+  LockstepBarrier b(1, kTimeout);
+  b.set_first_step_timeout(std::chrono::duration_cast<LockstepBarrier::Clock::duration>(10s));
+  b.open(0, every_vehicle(1));
+  b.restart_timeout(t0);
+  EXPECT_FALSE(b.delivered());                        // no command yet
+  EXPECT_EQ(b.poll(t0 + 5s, false), Verdict::kWait);  // past lockstep's 1 s, within the first step's 10 s
+  EXPECT_EQ(b.poll(t0 + 10s, false), Verdict::kReleaseTimedOut);
+  b.claim();
+  EXPECT_EQ(b.timeouts(0), 1u);
+  const auto t1 = t0 + 10s;
+  b.open(20'000'000, every_vehicle(1));
+  b.restart_timeout(t1);
+  b.delivered();
+  EXPECT_EQ(b.poll(t1 + 500ms, false), Verdict::kWait);
+  EXPECT_EQ(b.poll(t1 + 1s, false), Verdict::kReleaseTimedOut);  // the second step: 1 s
+  EXPECT_EQ(b.timeouts(0), 2u);
+}
