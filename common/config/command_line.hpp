@@ -129,4 +129,19 @@ Parsed<P> parse_or_exit(int argc, const char* const* argv, const CommandLine& ex
   }
 }
 
+// The same for a program with flags of its own that override parameters (the recorder's, the
+// replay's): Flags has `CommandLine command_line()` (bound to its members) and
+// `void apply(P&) const` (may throw InputError); a bad flag value exits 2 as a bad parameter does.
+template <class P, class Flags>
+Parsed<P> parse_or_exit(int argc, const char* const* argv, Flags& flags)
+{
+  Parsed<P> parsed = parse_or_exit<P>(argc, argv, flags.command_line());
+  try {
+    flags.apply(parsed.params);
+  } catch (const InputError& e) {
+    exit_with_input_error(argc > 0 ? argv[0] : "", e);
+  }
+  return parsed;
+}
+
 }  // namespace curvetrack::config

@@ -48,15 +48,10 @@ int main(int argc, char** argv)
   using namespace curvetrack;
   dds::Shutdown::install();
   recorder::RecorderFlags flags;
-  auto parsed = config::parse_or_exit<recorder::RecorderParams>(argc, argv, flags.command_line());
+  auto parsed = config::parse_or_exit<recorder::RecorderParams>(argc, argv, flags);
   // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
   auto& args = parsed.args;
   auto& params = parsed.params;
-  try {
-    flags.apply(params);
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  }
   if (!flags.recover.empty()) return recover_file(argv[0], flags.recover, flags.output);
   // A folder that does not exist is a bad argument (2); a file that cannot be written once
   // recording is a runtime failure (1, run_service).

@@ -3,7 +3,6 @@
 #include <system_error>
 
 #include "config/command_line.hpp"
-#include "core/input_error.hpp"
 #include "dds/shutdown.hpp"
 #include "mcap/format_error.hpp"
 #include "replay/replay_node.hpp"
@@ -17,15 +16,10 @@ int main(int argc, char** argv)
   using namespace curvetrack;
   dds::Shutdown::install();
   replay::ReplayFlags flags;
-  auto parsed = config::parse_or_exit<replay::ReplayParams>(argc, argv, flags.command_line());
+  auto parsed = config::parse_or_exit<replay::ReplayParams>(argc, argv, flags);
   // References, not a structured binding: C++17 lambdas (run_service's) may not capture one.
   auto& args = parsed.args;
   auto& params = parsed.params;
-  try {
-    flags.apply(params);
-  } catch (const InputError& e) {
-    config::exit_with_input_error(argv[0], e);
-  }
   config::exit_if_checked(parsed.args);  // --check: everything above passed
   return service::run_service(argv[0], [&] {
     try {

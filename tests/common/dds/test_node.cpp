@@ -103,9 +103,10 @@ TEST(Node, PublishesToItsOwnSubscriptionInBothStyles)
 
 TEST(Node, ASampleArrivingWhileItsSubscriptionIsBeingCreatedIsDelivered)
 {
-  // Fast DDS may call the listener before create_datareader() has returned (a matched writer's
-  // samples arrive on another thread during the reader's enable()). The subscription must take
-  // them then, not crash on a reader it does not know yet. A writer publishing without pause
+  // Fast DDS may call the listener before create_subscription() has returned (a matched writer's
+  // samples arrive on another thread during the reader's enable(), the Subscription constructor's
+  // last step). The subscription must take them then, and not run on a half-built or
+  // half-destroyed object (the ASan build's UBSan checks that). A writer publishing without pause
   // while subscriptions come and go makes that window likely; each one must see samples.
   Node writer_node(options("writer", "/race"));
   Node reader_node(options("reader", "/race"));
