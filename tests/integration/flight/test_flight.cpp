@@ -28,6 +28,7 @@ namespace {
 const std::string kSource = CURVETRACK_SOURCE_DIR;
 const std::string kTrainingPath = kSource + "/deploy/paths/training.yaml";
 const std::string kPolicy = kSource + "/deploy/policies/default.yaml";
+const std::string kParams = kSource + "/deploy/params/";
 
 bool have(const std::vector<std::string>& names, std::string* missing)
 {
@@ -80,6 +81,40 @@ void stop(std::unique_ptr<ChildProcess>& p)
     p->signal(SIGTERM);
     p->wait_for_exit(10s);
   }
+}
+
+// Learning from flight's loop but the learner and the sim (deploy/launch/learn_flight.yaml): the
+// planner with the HIL mission and airframe, the flight controller and the estimator.
+struct FlightLearningLoop {
+  std::unique_ptr<ChildProcess> planner, controller, estimator;
+  std::string describe() const { return controller->describe() + estimator->describe(); }
+  void stop_all()
+  {
+    stop(estimator);
+    stop(controller);
+    stop(planner);
+  }
+};
+
+FlightLearningLoop flight_learning_loop()
+{
+  FlightLearningLoop loop;
+  loop.planner = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", kParams + "planner_hil.yaml",
+                                              "--params-file", kParams + "airframe_hil.yaml"});
+  loop.controller =
+      start("curvetrack-controller", {"--ns", "/uav1", "--params-file", kParams + "controller_flight.yaml"});
+  loop.estimator = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", kParams + "estimator.yaml"});
+  return loop;
+}
+
+// Its 6-DOF sim (the HIL airframe, the training episodes' set-up) with extra arguments.
+std::unique_ptr<ChildProcess> flight_training_sim(std::vector<std::string> extra = {})
+{
+  std::vector<std::string> args{"--ns",          "/uav1",
+                                "--params-file", kParams + "airframe_hil.yaml",
+                                "--params-file", kParams + "sim_flight_training.yaml"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return start("curvetrack-sim", args);
 }
 
 }  // namespace
@@ -307,25 +342,19 @@ TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
   REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner",
                       "curvetrack-estimator");
   const std::string dir = curvetrack::test::make_temp_dir("flight-learning");
-  const std::string params = kSource + "/deploy/params/";
   std::string log;
   auto train = [&](const std::string& name) {
     const std::string policy = dir + "/" + name + ".yaml";
     Observer obs;
-    auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml",
-                                             "--params-file", params + "airframe_hil.yaml"});
-    auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "--params-file", params + "controller_flight.yaml"});
-    auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
+    FlightLearningLoop loop = flight_learning_loop();
     auto learner =
         start("curvetrack-learner",
-              {"--params-file", params + "learner_flight.yaml", "-p", "batch_size:=120", "-p", "max_iterations:=3",
+              {"--params-file", kParams + "learner_flight.yaml", "-p", "batch_size:=120", "-p", "max_iterations:=3",
                "-p", "episode_duration:=10.0", "-p", "reset_retry:=0.2", "-p", "probe.episodes:=2", "-p",
                "probe.duration:=12.0", "-p", "probe.hold:=4.0", "-p", "output_policy:=" + policy});
-    auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "airframe_hil.yaml", "--params-file",
-                                        params + "sim_flight_training.yaml"});
+    auto sim = flight_training_sim();
     const auto rc = learner->wait_for_exit(120s);
-    EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << ctrl->describe() << sim->describe()
-                                         << est->describe();
+    EXPECT_EQ(rc, std::optional<int>(0)) << learner->describe() << sim->describe() << loop.describe();
     log = learner->output();
     {
       std::lock_guard<std::mutex> lock(obs.mutex());
@@ -340,9 +369,7 @@ TEST(Flight, LearningFromFlightOnTheSixDofIsReproducibleAndStaysInTheBox)
       EXPECT_GE(last, 3u) << "the controller never flew the learner's versions";
     }
     stop(sim);
-    stop(est);
-    stop(ctrl);
-    stop(plan);
+    loop.stop_all();
     std::ifstream in(policy);
     std::string line, weights;
     while (std::getline(in, line))
@@ -382,27 +409,22 @@ TEST(Flight, RealtimeLearningFromFlightSwitchesVersionsWithoutAGapInCommands)
   REQUIRE_EXECUTABLES("curvetrack-planner", "curvetrack-controller", "curvetrack-sim", "curvetrack-learner",
                       "curvetrack-estimator");
   const std::string dir = curvetrack::test::make_temp_dir("flight-learning-realtime");
-  const std::string params = kSource + "/deploy/params/";
   Observer obs;
-  auto plan = start("curvetrack-planner", {"--ns", "/uav1", "--params-file", params + "planner_hil.yaml",
-                                           "--params-file", params + "airframe_hil.yaml"});
-  auto ctrl = start("curvetrack-controller", {"--ns", "/uav1", "--params-file", params + "controller_flight.yaml"});
-  auto est = start("curvetrack-estimator", {"--ns", "/uav1", "--params-file", params + "estimator.yaml"});
+  FlightLearningLoop loop = flight_learning_loop();
   // Plain improvement: every batch gives a version (the safeguard's refusals would make the number of
   // switches depend on the air). 24 samples of T = 0.5 s: a version every ~12 s of flight.
   auto learner =
       start("curvetrack-learner",
-            {"--params-file", params + "learner_flight.yaml", "-p", "improvement:=plain", "-p", "batch_size:=24", "-p",
+            {"--params-file", kParams + "learner_flight.yaml", "-p", "improvement:=plain", "-p", "batch_size:=24", "-p",
              "max_iterations:=2", "-p", "tolerance:=1e-12", "-p", "episode_duration:=8.0", "-p", "probe.episodes:=0",
              "-p", "reset_retry:=0.5", "-p", "output_policy:=" + dir + "/policy.yaml"});
-  ASSERT_TRUE(obs.wait_for_command_writer(30s)) << ctrl->describe();
-  auto sim = start("curvetrack-sim", {"--ns", "/uav1", "--params-file", params + "airframe_hil.yaml", "--params-file",
-                                      params + "sim_flight_training.yaml", "-p", "mode:=realtime"});
+  ASSERT_TRUE(obs.wait_for_command_writer(30s)) << loop.controller->describe();
+  auto sim = flight_training_sim({"-p", "mode:=realtime"});
   const auto rc = learner->wait_for_exit(150s);
-  ASSERT_TRUE(rc.has_value()) << learner->describe() << ctrl->describe() << sim->describe() << est->describe();
+  ASSERT_TRUE(rc.has_value()) << learner->describe() << sim->describe() << loop.describe();
   EXPECT_EQ(*rc, 0) << learner->describe();
   ASSERT_TRUE(obs.wait([&] { return !obs.commands_.empty() && obs.commands_.back().policy_version >= 3; }, 10s))
-      << ctrl->describe();
+      << loop.controller->describe();
   // A little flight with the last version, then stop.
   obs.wait([&] { return false; }, 1s);
   stop(sim);
@@ -433,9 +455,7 @@ TEST(Flight, RealtimeLearningFromFlightSwitchesVersionsWithoutAGapInCommands)
     EXPECT_EQ(outside, 0u) << "commands outside the HIL box";
     EXPECT_GT(obs.commands_.size(), 1000u) << "20 s of flight at 50 Hz at least";
   }
-  stop(est);
-  stop(ctrl);
-  stop(plan);
+  loop.stop_all();
   EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/policy.yaml"));
   if (!HasFailure()) std::filesystem::remove_all(dir);
 }
