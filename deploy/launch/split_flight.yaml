@@ -20,6 +20,7 @@ arguments:
   record_vehicle: {default: "", doc: "an MCAP file the vehicle's own recorder writes: the onboard loop's state, commands and truth"}
   learn: {default: false, choices: [false, true], doc: "learn from flight as learn_flight.yaml (the learner on the ground) instead of one flight"}
   out: {default: ".", doc: "learn:=true: folder for flight_policy.yaml and flight_checkpoint.yaml"}
+  learner_params: {default: "", doc: "learn:=true: a parameters file read after learner_flight.yaml, its keys overriding it (\"\" = none)"}
   ground_ns: {default: ct-ground, doc: "network namespace of the ground host (made and deleted by the launcher)"}
   vehicle_ns: {default: ct-vehicle, doc: "network namespace of the vehicle host (made and deleted by the launcher)"}
 grace_period: 5.0
@@ -41,7 +42,7 @@ services:
     if: $(arg learn) == true
     host: ground
     executable: curvetrack-learner
-    params_files: [$(repo)/deploy/params/learner_flight.yaml]
+    params_files: [$(repo)/deploy/params/learner_flight.yaml, "$(arg learner_params)"]
     parameters: {output_policy: $(arg out)/flight_policy.yaml, checkpoint_file: $(arg out)/flight_checkpoint.yaml}
     exit_with: true
   - name: recorder                 # everything of /uav1 but the IRL samples; stopped last, the file closed

@@ -33,7 +33,8 @@ curvetrack_add_gtest(test_integration_link_faults
   DEPS curvetrack_mcap curvetrack_metrics curvetrack_dds curvetrack_test_process
   LABELS integration slow
   TIMEOUT 300)
-foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder curvetrack-mcap-info)
+foreach(dep curvetrack-planner curvetrack-controller curvetrack-estimator curvetrack-sim curvetrack-recorder curvetrack-mcap-info
+    curvetrack-learner)
   if(TARGET ${dep})
     add_dependencies(test_integration_link_faults ${dep})
   endif()

@@ -104,6 +104,7 @@ struct Onboard {
   std::vector<std::int64_t> states;      // header stamps [ns], in recording order
   std::map<std::int64_t, int> commands;  // state_stamp -> commands computed for it
   std::size_t safe = 0, truth = 0;
+  std::uint32_t last_policy_version = 0;  // of the last command recorded
   std::size_t first = 0;    // states before the controller's first command
   std::size_t without = 0;  // states after it (but the last) without a command
   std::string which;        // those, for the failure message
@@ -123,6 +124,7 @@ Onboard read_onboard(const std::string& file)
       ASSERT_TRUE(decode(m.data, cmd));
       ++o.commands[ns_of(cmd.state_stamp())];
       if (cmd.safe_mode()) ++o.safe;
+      o.last_policy_version = cmd.policy_version();
     } else if (c.topic == "/uav1/sim/truth") {
       ++o.truth;
     }
@@ -387,5 +389,63 @@ TEST(LinkFaults, ATenSecondCutCostsTheOnboardLoopNoControlStepAndTheGroundCatche
             << " safe-mode commands; ground recording: " << g.n("/uav1/sim/truth") << " truth, " << g.n("/uav1/state")
             << " states, " << g.n("/uav1/control/command") << " commands, " << g.n("/uav1/sensors/imu") << " imu, "
             << g.n("/uav1/control/tracking") << " tracking\n";
+  std::filesystem::remove_all(dir);
+}
+
+// A 10 s cut while the learner on the ground learns from the flight (learn:=true; a short
+// training of 4 batches of 24 samples, learner_params). The onboard loop goes on; once the link is
+// back the learner gets the vehicle's samples again, learns its next versions from them and
+// finishes; the controller flies its last version.
+TEST(LinkFaults, ATenSecondCutWhileTheGroundLearnsCostsTheOnboardLoopNoControlStepAndTheLearnerResumes)
+{
+  if (const auto why = netns_unavailable(); !why.empty()) GTEST_SKIP() << why;
+  if (const auto why = missing_executable(); !why.empty()) GTEST_SKIP() << why;
+  if (::access(bin("curvetrack-learner").c_str(), X_OK) != 0) GTEST_SKIP() << "curvetrack-learner is not built";
+  const std::string dir = curvetrack::test::make_temp_dir("link-learn");
+  const std::string id = std::to_string(getpid());
+  const std::string ground = "ctlg" + id, vehicle = "ctlv" + id;
+  // Plain improvement (a version per batch, whatever the air) and no probe: 4 versions after the first.
+  std::ofstream(dir + "/short_training.yaml") << "learner:\n"
+                                                 "  ros__parameters:\n"
+                                                 "    improvement: plain\n"
+                                                 "    batch_size: 24\n"
+                                                 "    max_iterations: 4\n"
+                                                 "    episode_duration: 8.0\n"
+                                                 "    probe: {episodes: 0}\n"
+                                                 "    reset_retry: 0.5\n";
+  ChildProcess flight(
+      {kRepo + "/deploy/launch/curvetrack-launch", kRepo + "/deploy/launch/split_flight.yaml", "learn:=true",
+       "mode:=realtime", "out:=" + dir, "learner_params:=" + dir + "/short_training.yaml",
+       "record_vehicle:=" + dir + "/onboard.mcap", "ground_ns:=" + ground, "vehicle_ns:=" + vehicle},
+      {{"CURVETRACK_BIN_DIR", CURVETRACK_BIN_DIR}});
+  // Down once the learner has learnt from the flight once, for 10 s of wall time.
+  ASSERT_TRUE(flight.wait_for_output("curvetrack-learner: iteration 1 version 2", 120s))
+      << still_running(ground, vehicle) << flight.describe();
+  ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link down").c_str()), 0) << flight.describe();
+  std::this_thread::sleep_for(10s);
+  const std::size_t before_up = flight.output().size();
+  ASSERT_EQ(std::system(("ip -n " + vehicle + " link set ct-link up").c_str()), 0) << flight.describe();
+  ASSERT_EQ(flight.wait_for_exit(180s), std::optional<int>(0)) << still_running(ground, vehicle) << flight.describe();
+
+  const std::string out = flight.output();
+  const std::string after_cut = out.substr(before_up);
+  std::size_t learnt_after = 0;
+  for (auto at = after_cut.find("curvetrack-learner: iteration "); at != std::string::npos;
+       at = after_cut.find("curvetrack-learner: iteration ", at + 1))
+    ++learnt_after;
+  EXPECT_GE(learnt_after, 1u) << "the learner learnt nothing once the link was back:\n" << flight.describe();
+  const std::string done = "curvetrack-learner: done: stopped at iteration 4, version ";
+  const auto done_at = out.find(done);
+  ASSERT_NE(done_at, std::string::npos) << flight.describe();
+  const auto final_version = static_cast<std::uint32_t>(std::stoul(out.substr(done_at + done.size())));
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/flight_policy.yaml"));
+
+  const Onboard o = read_onboard(dir + "/onboard.mcap");
+  EXPECT_TRUE(onboard_loop_complete(o, 1500));  // 4 batches of 12 s of flight, the cut among them
+  EXPECT_EQ(o.last_policy_version, final_version) << "the controller did not fly the learner's last version";
+  std::cout << "[ figures ] 10 s cut while learning: " << learnt_after
+            << " version(s) learnt after the link came back, the last " << final_version
+            << "; onboard: " << o.states.size() << " states, " << o.without << " uncommanded after the first command, "
+            << o.safe << " safe-mode commands\n";
   std::filesystem::remove_all(dir);
 }

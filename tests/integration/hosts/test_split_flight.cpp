@@ -186,4 +186,13 @@ TEST(SplitFlight, LearningPutsTheLearnerOnTheGroundAndTheLoopOnTheVehicle)
         << "two controllers\n"
         << out;
   }
+  // learner_params: a file read after learner_flight.yaml (left empty above: no second file).
+  auto p = launch({"--dry-run", kRepo + "/deploy/launch/split_flight.yaml", "learn:=true", "out:=/tmp/x",
+                   "learner_params:=" + kRepo + "/deploy/params/learner_training.yaml"});
+  ASSERT_EQ(p->wait_for_exit(20s), std::optional<int>(0)) << p->describe();
+  const std::string repo = std::filesystem::canonical(kRepo).string();
+  EXPECT_NE(p->output().find("/deploy/params/learner_flight.yaml --params-file " + repo +
+                             "/deploy/params/learner_training.yaml -p output_policy:="),
+            std::string::npos)
+      << p->output();
 }
