@@ -9,7 +9,7 @@ add_custom_command(
   COMMENT "Embedding the localhost Fast DDS profile")
 
 curvetrack_add_library(curvetrack_dds
-  SOURCES endpoint.cpp graph.cpp guid_text.cpp node.cpp profile.cpp qos.cpp raw_endpoint.cpp sample_rejections.cpp sample_rules.cpp
+  SOURCES endpoint.cpp graph.cpp guid_text.cpp message_types.cpp node.cpp profile.cpp qos.cpp raw_endpoint.cpp sample_rejections.cpp sample_rules.cpp
           security.cpp shutdown.cpp topics.cpp ${profile_cpp}
   DEPS curvetrack_msgs curvetrack_core curvetrack_names curvetrack_log curvetrack_time fastrtps OpenSSL::Crypto
        Threads::Threads)

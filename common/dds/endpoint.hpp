@@ -16,9 +16,8 @@
 #include "dds/qos.hpp"
 #include "dds/sample_rejections.hpp"
 
-#include <fastdds/dds/topic/TypeSupport.hpp>
-
 namespace eprosima::fastdds::dds {
+class TopicDataType;
 class DataWriter;
 class DataWriterListener;
 class DataReader;
@@ -33,10 +32,10 @@ namespace detail {
 bool wait_for_acknowledgments(eprosima::fastdds::dds::DataWriter* writer, std::chrono::milliseconds timeout);
 }  // namespace detail
 
-// What a typed endpoint tells its untyped base about the message type.
+// What a typed endpoint tells its untyped base about the message type (message_types.hpp).
 struct TypeInfo {
-  std::string type_name;                                      // e.g. "curvetrack_msgs::msg::dds_::Path_"
-  std::function<eprosima::fastdds::dds::TypeSupport()> make;  // a fresh TypeSupport of that type
+  std::string type_name;                                         // e.g. "curvetrack_msgs::msg::dds_::Path_"
+  std::function<eprosima::fastdds::dds::TopicDataType*()> make;  // a new type support object, for the caller
 };
 
 // What the middleware tells about one received sample.

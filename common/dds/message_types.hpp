@@ -1,23 +1,43 @@
 // Every topic type of the contract (idl/), with what the DDS layer needs to know about it:
-// its generated PubSubType and its DDS type name.
+// its DDS type names and (declared here, defined in message_types.cpp) its type support.
 #pragma once
 
-#include "curvetrack_msgs/AirspeedPubSubTypes.h"
-#include "curvetrack_msgs/ClockPubSubTypes.h"
-#include "curvetrack_msgs/ControlCommandPubSubTypes.h"
-#include "curvetrack_msgs/DiagnosticsPubSubTypes.h"
-#include "curvetrack_msgs/EpisodeStartPubSubTypes.h"
-#include "curvetrack_msgs/GnssPubSubTypes.h"
-#include "curvetrack_msgs/ImuPubSubTypes.h"
-#include "curvetrack_msgs/IrlSamplePubSubTypes.h"
-#include "curvetrack_msgs/LearnerStatusPubSubTypes.h"
-#include "curvetrack_msgs/MissionRequestPubSubTypes.h"
-#include "curvetrack_msgs/PathPubSubTypes.h"
-#include "curvetrack_msgs/PolicyPubSubTypes.h"
-#include "curvetrack_msgs/SimCommandPubSubTypes.h"
-#include "curvetrack_msgs/SimTruthPubSubTypes.h"
-#include "curvetrack_msgs/TrackingStatusPubSubTypes.h"
-#include "curvetrack_msgs/VehicleStatePubSubTypes.h"
+#include "curvetrack_msgs/Airspeed.h"
+#include "curvetrack_msgs/Clock.h"
+#include "curvetrack_msgs/ControlCommand.h"
+#include "curvetrack_msgs/Diagnostics.h"
+#include "curvetrack_msgs/EpisodeStart.h"
+#include "curvetrack_msgs/Gnss.h"
+#include "curvetrack_msgs/Imu.h"
+#include "curvetrack_msgs/IrlSample.h"
+#include "curvetrack_msgs/LearnerStatus.h"
+#include "curvetrack_msgs/MissionRequest.h"
+#include "curvetrack_msgs/Path.h"
+#include "curvetrack_msgs/Policy.h"
+#include "curvetrack_msgs/SimCommand.h"
+#include "curvetrack_msgs/SimTruth.h"
+#include "curvetrack_msgs/TrackingStatus.h"
+#include "curvetrack_msgs/VehicleState.h"
+
+// Fast DDS' type support of each (generated), declared only: dds/message_pubsub_types.hpp defines them.
+namespace curvetrack_msgs::msg {
+class AirspeedPubSubType;
+class ClockPubSubType;
+class ControlCommandPubSubType;
+class DiagnosticsPubSubType;
+class EpisodeStartPubSubType;
+class GnssPubSubType;
+class ImuPubSubType;
+class IrlSamplePubSubType;
+class LearnerStatusPubSubType;
+class MissionRequestPubSubType;
+class PathPubSubType;
+class PolicyPubSubType;
+class SimCommandPubSubType;
+class SimTruthPubSubType;
+class TrackingStatusPubSubType;
+class VehicleStatePubSubType;
+}  // namespace curvetrack_msgs::msg
 
 namespace curvetrack::dds {
 
@@ -30,7 +50,17 @@ namespace curvetrack::dds {
 template <class Msg>
 struct MessageTraits;
 
+// What an endpoint needs of its type (the name, and a factory of Fast DDS' type support object,
+// defined in message_types.cpp: this header includes no Fast DDS header).
+struct TypeInfo;
+template <class Msg>
+TypeInfo type_info();
+
+// PubSubType: complete only where dds/message_pubsub_types.hpp is included (code that
+// serialises or deserialises CDR itself).
 #define CURVETRACK_DDS_MESSAGE(Type)                                                   \
+  template <>                                                                          \
+  TypeInfo type_info<curvetrack_msgs::msg::Type>();                                    \
   template <>                                                                          \
   struct MessageTraits<curvetrack_msgs::msg::Type> {                                   \
     using PubSubType = curvetrack_msgs::msg::Type##PubSubType;                         \

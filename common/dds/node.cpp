@@ -3,6 +3,7 @@
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -71,7 +72,7 @@ fdds::Topic* NodeCore::topic(const std::string& ros_name, const TypeInfo& type)
     return it->second;
   }
   if (registered_types_.insert(type.type_name).second) {
-    fdds::TypeSupport support = type.make();
+    fdds::TypeSupport support(type.make());
     if (support.register_type(participant_, type.type_name) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("cannot register DDS type " + type.type_name);
   }

@@ -15,6 +15,11 @@
 #include "dds/subscription.hpp"
 #include "dds/topics.hpp"
 
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+class DomainParticipantQos;
+}  // namespace eprosima::fastdds::dds
+
 namespace curvetrack::dds {
 
 struct NodeOptions {

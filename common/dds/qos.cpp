@@ -1,6 +1,8 @@
 #include "dds/qos.hpp"
 
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <algorithm>
 

@@ -1,12 +1,15 @@
 // The QoS presets of the topic contract (common/dds/topics.hpp), one place to map them onto Fast DDS.
 #pragma once
 
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/dds/topic/qos/TopicQos.hpp>
-
 #include <cstdint>
 #include <string>
+
+// Declared only: a service that uses presets compiles without Fast DDS' headers (the layer's
+// .cpp files that map presets onto Fast DDS include them).
+namespace eprosima::fastdds::dds {
+class DataWriterQos;
+class DataReaderQos;
+}  // namespace eprosima::fastdds::dds
 
 namespace curvetrack::dds {
 

@@ -1,15 +1,17 @@
 #include "dds/raw_endpoint.hpp"
 
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <algorithm>
 #include <cstring>
@@ -17,8 +19,10 @@
 #include <stdexcept>
 
 #include "dds/endpoint_listeners.hpp"
+#include "dds/message_pubsub_types.hpp"
 #include "dds/message_types.hpp"
 #include "dds/node_core.hpp"
+#include "dds/type_support.hpp"
 
 namespace curvetrack::dds {
 
@@ -78,11 +82,11 @@ class RawPubSubType : public fdds::TopicDataType {
   bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
 };
 
-fdds::TypeSupport make_raw_support(const std::string& type_name)
+fdds::TopicDataType* make_raw_support(const std::string& type_name)
 {
   auto* type = new RawPubSubType(type_name);
-  announce_no_type_information(*type);  // as the typed endpoints
-  return fdds::TypeSupport(type);
+  detail::announce_no_type_information(*type);  // as the typed endpoints
+  return type;
 }
 
 // The topic for a raw endpoint; refuses a node whose type of that name is a typed one.
@@ -111,7 +115,7 @@ void raise_limits(const QosPreset& preset, Qos& qos)
 
 TypeInfo raw_type_info(const std::string& type_name)
 {
-  return TypeInfo{type_name, [type_name] { return make_raw_support(type_name); }};
+  return TypeInfo{type_name, [type_name]() -> fdds::TopicDataType* { return make_raw_support(type_name); }};
 }
 
 fdds::DataReaderQos raw_reader_qos(const QosPreset& qos)

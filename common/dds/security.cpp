@@ -6,6 +6,7 @@
 #include <openssl/pkcs7.h>
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <filesystem>
 #include <fstream>

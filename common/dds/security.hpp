@@ -3,7 +3,9 @@
 // deploy/security/make-keystore.sh made (docs/deployment.md, "DDS Security").
 #pragma once
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+namespace eprosima::fastdds::dds {
+class DomainParticipantQos;
+}  // namespace eprosima::fastdds::dds
 
 #include <string>
 

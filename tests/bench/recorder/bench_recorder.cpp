@@ -18,6 +18,7 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "dds/message_pubsub_types.hpp"
 #include "dds/message_types.hpp"
 #include "dds/node.hpp"
 #include "dds/raw_endpoint.hpp"

@@ -9,6 +9,7 @@
 #include "cdr/idl_schema.hpp"
 #include "cdr/value_format.hpp"
 #include "curvetrack_msgs/idl_text.hpp"
+#include "dds/message_pubsub_types.hpp"
 #include "dds/message_types.hpp"
 #include "support/sample_messages.hpp"
 

@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "dds/qos.hpp"
 

@@ -1,13 +1,14 @@
 // The contract's DDS type names follow rmw's convention, and the spellings convert both ways.
 #include <gtest/gtest.h>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <set>
 #include <string>
 
 #include "curvetrack_msgs/idl_text.hpp"
 #include "curvetrack_msgs/type_names.hpp"
+#include "dds/endpoint.hpp"
 #include "dds/message_types.hpp"
-#include "dds/publisher.hpp"
 
 namespace curvetrack::dds {
 namespace {
@@ -32,7 +33,9 @@ TEST(TypeNames, EveryContractTypeHasRmwsNameAndItsIdl)
     EXPECT_NE(idl.find("struct " + name + "\n"), std::string::npos) << name;
     EXPECT_EQ(idl, curvetrack_msgs::self_contained_idl(Traits::kIdlName));
     // What is registered with the participant has the DDS name.
-    eprosima::fastdds::dds::TypeSupport support = make_type_support<typename decltype(tag)::type>();
+    const curvetrack::dds::TypeInfo info = curvetrack::dds::type_info<typename decltype(tag)::type>();
+    EXPECT_EQ(info.type_name, Traits::kTypeName);
+    eprosima::fastdds::dds::TypeSupport support(info.make());
     EXPECT_EQ(support.get_type_name(), Traits::kTypeName);
     names.insert(Traits::kTypeName);
   });

@@ -21,6 +21,7 @@
 #include <set>
 #include <thread>
 
+#include "dds/message_pubsub_types.hpp"
 #include "dds/message_types.hpp"
 #include "mcap/indexed_reader.hpp"
 #include "metrics/gaps.hpp"

@@ -21,6 +21,7 @@
 
 #include "cdr/value_format.hpp"
 #include "curvetrack_msgs/msg_text.hpp"
+#include "dds/message_pubsub_types.hpp"
 #include "dds/message_types.hpp"
 #include "mcap/crc32.hpp"
 #include "mcap/format_error.hpp"

@@ -1,6 +1,8 @@
 // The replay's plan without DDS: which channels, with which type and QoS; when each message is due.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "config/command_line.hpp"
 #include "core/input_error.hpp"
 #include "recorder/recording_writer.hpp"

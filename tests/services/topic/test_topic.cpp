@@ -8,7 +8,7 @@
 
 #include "config/command_line.hpp"
 #include "core/input_error.hpp"
-#include "dds/message_types.hpp"
+#include "dds/message_pubsub_types.hpp"
 #include "support/sample_messages.hpp"
 #include "topic/topic_command.hpp"
 #include "topic/topic_views.hpp"
