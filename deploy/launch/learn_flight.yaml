@@ -7,21 +7,21 @@ services:
   - name: planner
     executable: curvetrack-planner
     namespace: /uav1
-    params_files: [../params/planner_hil.yaml, ../params/airframe_hil.yaml]
+    params_files: [$(repo)/deploy/params/planner_hil.yaml, $(repo)/deploy/params/airframe_hil.yaml]
   - name: estimator
     executable: curvetrack-estimator
     namespace: /uav1
-    params_files: [../params/estimator.yaml]
+    params_files: [$(repo)/deploy/params/estimator.yaml]
   - name: controller
     executable: curvetrack-controller
     namespace: /uav1
-    params_files: [../params/controller_flight.yaml]
+    params_files: [$(repo)/deploy/params/controller_flight.yaml]
   - name: learner
     executable: curvetrack-learner
-    params_files: [../params/learner_flight.yaml]
+    params_files: [$(repo)/deploy/params/learner_flight.yaml]
     parameters: {output_policy: flight_policy.yaml, checkpoint_file: flight_checkpoint.yaml}
     exit_with: true
   - name: sim
     executable: curvetrack-sim
     namespace: /uav1
-    params_files: [../params/airframe_hil.yaml, ../params/sim_flight_training.yaml]
+    params_files: [$(repo)/deploy/params/airframe_hil.yaml, $(repo)/deploy/params/sim_flight_training.yaml]

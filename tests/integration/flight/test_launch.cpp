@@ -222,7 +222,16 @@ TEST(Launch, ACopiedLaunchFileStillFindsItsFilesAndALinkedOneResolvesAtItsTarget
 {
   LaunchDir d;
   const std::string repo = std::filesystem::canonical(CURVETRACK_SOURCE_DIR).string();
-  // A copy of the shipped example, elsewhere: its files are anchored at $(repo).
+  // A copy of each shipped launch file, elsewhere: its files are anchored at $(repo).
+  for (const auto& shipped : std::filesystem::directory_iterator(repo + "/deploy/launch")) {
+    if (shipped.path().extension() != ".yaml") continue;
+    const std::string copied = d.dir + "/my_" + shipped.path().filename().string();
+    std::filesystem::copy_file(shipped.path(), copied);
+    auto copy = launch({"--dry-run", copied});
+    ASSERT_EQ(copy->wait_for_exit(20s), std::optional<int>(0)) << shipped.path() << "\n" << copy->describe();
+    EXPECT_NE(copy->output().find("--params-file " + repo + "/deploy/params/"), std::string::npos)
+        << copy->output();
+  }
   std::filesystem::copy_file(repo + "/deploy/launch/fly_fixed_wing.yaml", d.dir + "/my_flight.yaml");
   auto copy = launch({"--dry-run", d.dir + "/my_flight.yaml", "kind:=nlgl"});
   ASSERT_EQ(copy->wait_for_exit(20s), std::optional<int>(0)) << copy->describe();
