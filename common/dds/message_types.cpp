@@ -6,11 +6,11 @@
 
 namespace curvetrack::dds {
 
-#define CURVETRACK_TYPE_INFO(Type)                                                              \
-  template <>                                                                                   \
-  TypeInfo type_info<curvetrack_msgs::msg::Type>()                                              \
-  {                                                                                             \
-    return TypeInfo{MessageTraits<curvetrack_msgs::msg::Type>::kTypeName,                      \
+#define CURVETRACK_TYPE_INFO(Type)                                                                                   \
+  template <>                                                                                                        \
+  TypeInfo type_info<curvetrack_msgs::msg::Type>()                                                                   \
+  {                                                                                                                  \
+    return TypeInfo{MessageTraits<curvetrack_msgs::msg::Type>::kTypeName,                                            \
                     &detail::make_type_support<curvetrack_msgs::msg::Type, curvetrack_msgs::msg::Type##PubSubType>}; \
   }
 

@@ -105,6 +105,7 @@ TrainingConfig load_training_config(const std::string& file)
   if (seed < 0) f.fail("seed", "must be >= 0");
   s.seed = static_cast<std::uint64_t>(seed);
   c.v_d_given = f.has("v_d");
+  if (c.v_d_given) c.v_d_line = f.line_of("v_d");
   s.v_d = f.number("v_d", s.v_d);
   if (!(s.v_d > 0.0)) f.fail("v_d", "must be > 0");
   if (f.has("box")) {

@@ -50,6 +50,7 @@ struct TrainingConfig {
   bool initial_lqr = true;
   Eigen::VectorXd initial_weights;  // when !initial_lqr
   bool v_d_given = false;         // else the path file's v_d
+  int v_d_line = 0;               // the config's v_d line when given (1-based)
   PolicyIterationSettings settings;
   int probe_starts = 50;
 };

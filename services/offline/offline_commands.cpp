@@ -114,12 +114,16 @@ ChosenController choose_controller(const Options& o, const std::string& default_
   return c;
 }
 
-path::PathFile load_checked_path(const Options& o, double v_d, const InputBox& box)
+// The path file, checked against the v_d flown and the box; an infeasible v_d is blamed on where
+// it came from: --vd, the policy file, or the path file's own v_d line.
+path::PathFile load_checked_path(const Options& o, const ChosenController& c, double v_d, const InputBox& box)
 {
   path::PathFile file = path::load_path_file(o.text("path"));
   try {
     path::validate_for_box(file.path, v_d, box);
   } catch (const std::invalid_argument& e) {
+    if (o.has("vd")) throw UsageError("--vd " + o.text("vd") + ": " + e.what());
+    if (c.policy_v_d > 0) throw InputError(o.text("policy"), "v_d", 0, e.what());
     throw InputError(o.text("path"), "v_d", file.v_d_line, e.what());
   }
   return file;
@@ -284,7 +288,7 @@ int run_episode(const Options& o, std::ostream& out)
   learning::EpisodeSettings es;
   const double file_v_d = path::load_path_file(o.text("path")).v_d;
   es.v_d = o.number("vd", c.policy_v_d > 0 ? c.policy_v_d : file_v_d);
-  const path::PathFile pf = load_checked_path(o, es.v_d, c.controller->box());
+  const path::PathFile pf = load_checked_path(o, c, es.v_d, c.controller->box());
   if (o.has("e0")) {
     const std::vector<double> e = o.numbers("e0", 3);
     es.e0 = {e[0], e[1], e[2]};
@@ -320,7 +324,7 @@ int run_evaluate(const Options& o, std::ostream& out)
   learning::TrackingSettings ts;
   const double file_v_d = path::load_path_file(o.text("path")).v_d;
   ts.v_d = o.number("vd", c.policy_v_d > 0 ? c.policy_v_d : file_v_d);
-  const path::PathFile pf = load_checked_path(o, ts.v_d, c.controller->box());
+  const path::PathFile pf = load_checked_path(o, c, ts.v_d, c.controller->box());
   const long starts = o.integer("starts", 200);
   if (starts < 1 || starts > 1000000) throw UsageError("--starts: expected 1..1000000");
   ts.starts = static_cast<int>(starts);
@@ -373,6 +377,7 @@ int run_train(const Options& o, std::ostream& out)
   try {
     path::validate_for_box(pf.path, cfg.settings.v_d, cfg.settings.box);
   } catch (const std::invalid_argument& e) {
+    if (cfg.v_d_given) throw InputError(o.text("config"), "v_d", cfg.v_d_line, e.what());
     throw InputError(cfg.path_file, "v_d", pf.v_d_line, e.what());
   }
   const std::string output = o.text("out", cfg.output_file);

@@ -229,8 +229,7 @@ TEST(Launch, ACopiedLaunchFileStillFindsItsFilesAndALinkedOneResolvesAtItsTarget
     std::filesystem::copy_file(shipped.path(), copied);
     auto copy = launch({"--dry-run", copied});
     ASSERT_EQ(copy->wait_for_exit(20s), std::optional<int>(0)) << shipped.path() << "\n" << copy->describe();
-    EXPECT_NE(copy->output().find("--params-file " + repo + "/deploy/params/"), std::string::npos)
-        << copy->output();
+    EXPECT_NE(copy->output().find("--params-file " + repo + "/deploy/params/"), std::string::npos) << copy->output();
   }
   std::filesystem::copy_file(repo + "/deploy/launch/fly_fixed_wing.yaml", d.dir + "/my_flight.yaml");
   auto copy = launch({"--dry-run", d.dir + "/my_flight.yaml", "kind:=nlgl"});

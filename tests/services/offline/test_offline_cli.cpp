@@ -90,7 +90,10 @@ TEST(OfflineCli, BadArgumentsAndFilesExitWithCode2AndAClearMessage)
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--out", csv, "--out", csv}, "twice"},
       {{"episode", "--path", kTrainingPath, "--controller", "bs", "--colour", "red", "--out", csv}, "unknown option"},
       {{"episode", "--path", "/nonexistent.yaml", "--controller", "bs", "--out", csv}, "/nonexistent.yaml"},
-      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--vd", "30", "--out", csv}, "v_d"},
+      // An infeasible v_d is blamed on where it came from: --vd here, not the path file's line.
+      {{"episode", "--path", kTrainingPath, "--controller", "bs", "--vd", "30", "--out", csv},
+       "--vd 30: path infeasible"},
+      {{"evaluate", "--path", kHilPath, "--controller", "bs", "--vd", "25"}, "--vd 25: path infeasible"},
       {{"evaluate", "--path", kTrainingPath, "--policy", "/nonexistent/policy.yaml"}, "cannot open"},
       {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--starts", "0"}, "--starts"},
       {{"evaluate", "--path", kTrainingPath, "--controller", "bs", "--cost-q", "1,1"}, "--cost-q"},
@@ -213,6 +216,19 @@ TEST(OfflineTrain, WritesAPolicyTheLoaderAccepts)
   const learning::PolicyFile p = learning::load_policy_file(policy);
   EXPECT_EQ(p.policy.basis->name(), "trig9");
   EXPECT_EQ(p.policy.weights.size(), 9);
+}
+
+// A v_d the training config sets, and the box cannot fly, is blamed on the config's v_d line.
+TEST(OfflineTrain, AnInfeasibleVdOfTheConfigIsBlamedOnItsLine)
+{
+  const std::string cfg = temp("train_vd.yaml");
+  {
+    std::ofstream out(cfg);
+    out << "path: " << kTrainingPath << "\nbasis: trig9\nbasis_params: [50.0]\nv_d: 25.0\nbatch_size: 100\n";
+  }
+  const CliRun r = run({"train", "--config", cfg, "--out", temp("never.yaml")});
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.err.find(cfg + ":4: v_d: path infeasible"), std::string::npos) << r.err;
 }
 
 // The value of one "name value" line of fly's output.
