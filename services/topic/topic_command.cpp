@@ -14,7 +14,8 @@ config::Schema topic_schema()
                         "Inspects the DDS graph like `ros2 topic`:\n"
                         "  list              topics, types, publisher and subscriber counts\n"
                         "  echo TOPIC        print each message's fields (YAML; --csv; --once)\n"
-                        "  hz TOPIC          receive rate, min/max/std dev of the period\n"
+                        "  hz TOPIC          rate of the samples received, min/max/std dev of the period between\n"
+                        "                    their source timestamps (when written; delivery bursts do not count)\n"
                         "  info TOPIC        type, and node and QoS of each endpoint\n"
                         "  contract          the topic contract: every topic of the system, its type, QoS,\n"
                         "                    writers and readers (a Markdown table, docs/design/services.md)");

@@ -1,7 +1,9 @@
 #include "topic/topic_node.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <limits>
 #include <mutex>
 #include <ostream>
 
@@ -126,10 +128,18 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
   std::uint64_t received = 0;
   bool done = false;
   RateMeter meter(c.window);
-  const auto t0 = Clock::now();
-  auto on_message = [&](const dds::RawMessage& m, const dds::MessageInfo&) {
+  // hz measures the rate of new samples. A transient_local reader is sent the writers' history on
+  // matching, a burst that read as ~60 Hz with a 0.000 s minimum on a 50 Hz durable topic; the
+  // reader below is volatile, and Fast DDS 2.9 still delivers some of that history now and then
+  // (about 3 in 12 tries during a realtime flight). So hz counts only samples written (their
+  // source timestamp, the writer's clock) after it saw its reader matched. A writer whose clock is
+  // behind this host's by d loses its first d seconds here.
+  std::atomic<std::int64_t> counted_from_ns{std::numeric_limits<std::int64_t>::max()};
+  double last_written_s = 0.0;
+  auto on_message = [&](const dds::RawMessage& m, const dds::MessageInfo& info) {
     std::lock_guard<std::mutex> lock(mutex);
     if (done) return;
+    if (!echo && info.source_timestamp_ns < counted_from_ns.load()) return;
     ++received;
     if (echo) {
       try {
@@ -139,7 +149,10 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
       }
       if (c.count > 0 && received >= c.count) done = true;
     } else {
-      meter.add(std::chrono::duration<double>(Clock::now() - t0).count());
+      // When the writer wrote it: a late delivery of samples (a burst) does not read as a rate.
+      const double written_s = static_cast<double>(info.source_timestamp_ns - counted_from_ns.load()) * 1e-9;
+      last_written_s = std::max(last_written_s, written_s);  // writers' clocks interleave on a shared topic
+      meter.add(last_written_s);
     }
     cv.notify_all();
   };
@@ -150,9 +163,7 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
     qos = entry->qos;
     qos.depth = 100;
   }
-  // hz measures the rate of new samples: a transient_local reader is sent the writers' history on
-  // matching, a burst that read as ~60 Hz with a 0.000 s minimum on a 50 Hz durable topic.
-  if (!echo) qos.durability = dds::QosPreset::Durability::kVolatile;
+  if (!echo) qos.durability = dds::QosPreset::Durability::kVolatile;  // (the history: see counted_from_ns)
   dds::RawSubscription subscription(node, c.topic, type, qos, on_message);
   dds::Shutdown::on_shutdown([&] {
     std::lock_guard<std::mutex> lock(mutex);
@@ -169,7 +180,12 @@ int run_echo_or_hz(dds::Node& node, const TopicCommand& c, std::ostream& out, st
       err << "no message on " << c.topic << " within " << c.timeout << " s" << std::endl;
       return 1;
     }
-    cv.wait_until(lock, echo ? Clock::now() + 100ms : next_report);
+    const bool counting = counted_from_ns.load() != std::numeric_limits<std::int64_t>::max();
+    if (!echo && !counting && subscription.matched_count() > 0)
+      counted_from_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+              .count();
+    cv.wait_until(lock, echo || !counting ? std::min(Clock::now() + 100ms, next_report) : next_report);
     if (!echo && Clock::now() >= next_report) {
       next_report += 1s;
       const RateMeter::Stats s = meter.stats();
