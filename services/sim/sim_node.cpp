@@ -348,7 +348,10 @@ void SimNode::publish(const std::vector<VehicleOutputs>& out, std::int64_t t_ns)
     }
     // A stream nobody reads is not written (a volatile writer gives a later reader none of it anyway):
     // in fleet training that is a sample less per vehicle and step.
-    if (io.truth->matched_count() > 0) add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
+    if (io.truth->matched_count() > 0)
+      add(io.truth, truth_msg(o.truth, t_ns, o.step, o.episode, altitude, false));
+    else
+      ++unread_truth_steps_;
     if (io.state) add(io.state, perfect_state_msg(o.truth, t_ns));
   }
   add(clock_pub_, clock_msg(t_ns));
@@ -441,6 +444,7 @@ void SimNode::update_diagnostics()
   diagnostics_->counter("crashes").store(static_cast<std::int64_t>(crashes));
   diagnostics_->counter("throttled_steps").store(static_cast<std::int64_t>(throttled_steps_.load()));
   diagnostics_->counter("unpublished_samples").store(static_cast<std::int64_t>(unpublished_.load()));
+  diagnostics_->counter("unread_truth_steps").store(static_cast<std::int64_t>(unread_truth_steps_.load()));
   if (!crashed.empty())
     diagnostics_->set_status(service::Level::kError, "crashed (reached floor_altitude): " + crashed);
   else if (clipped > 0 || non_finite > 0)
@@ -610,6 +614,7 @@ int SimNode::run()
   else run_realtime();
   wall_seconds_ = std::chrono::duration<double>(Clock::now() - start).count();
   flush_writers();
+  warn_of_unread_truth();
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     update_diagnostics();
@@ -626,6 +631,20 @@ int SimNode::run()
     }
   }
   return 0;
+}
+
+void SimNode::warn_of_unread_truth() const
+{
+  // sim/truth is written only while someone reads it. A reader there for part of the run only (a
+  // recorder started on its own, matched late) holds a recording without the other steps, and
+  // nothing else would say so.
+  std::uint64_t written = 0;
+  for (const auto& io : io_) written += io->truth->published_count();
+  const std::uint64_t unread = unread_truth_steps_.load();
+  if (written > 0 && unread > 0)
+    service::log::warn() << "sim/truth had no reader for " << unread << " of " << unread + written
+                         << " vehicle steps: a recording of it lacks them (a recorder started on its own? the launch "
+                            "files' record:= makes the sim wait for it: wait_for_recorder)";
 }
 
 void SimNode::flush_writers()

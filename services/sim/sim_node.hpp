@@ -73,7 +73,9 @@ class SimNode {
   void deliver(std::vector<Publication> publications);
   void deliver_pending(std::deque<Publication> publications);  // main thread
   void log_crash(const VehicleOutputs& o);
-  void flush_writers();  // waits (bounded) until reliable readers acknowledged every sample
+  void flush_writers();
+  void warn_of_unread_truth() const;  // a reader of sim/truth that came late or left: its record lacks steps  // waits
+                                      // (bounded) until reliable readers acknowledged every sample
   void update_diagnostics();
   RunFigures figures() const;  // for the summary (takes the tracking mutexes, not sim_mutex_)
 
@@ -93,7 +95,8 @@ class SimNode {
   std::deque<Publication> pending_publications_;   // command_mutex_: handed to the main thread
   std::atomic<std::uint64_t> throttled_steps_{0};  // steps whose outputs waited for a reader
   std::atomic<std::uint64_t> unpublished_{0};      // samples given up (realtime, or shutdown)
-  LoopTiming loop_timing_;                         // realtime: latency and missed periods
+  std::atomic<std::uint64_t> unread_truth_steps_{0};  // vehicle steps whose sim/truth had no reader
+  LoopTiming loop_timing_;                            // realtime: latency and missed periods
   double wall_seconds_ = 0.0;
 };
 
