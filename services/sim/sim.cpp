@@ -117,14 +117,7 @@ std::unique_ptr<aircraft::SimulatedVehicle> Simulator::make_vehicle(std::size_t 
     c.box = params_.box;
     c.integration_step = params_.integration_step;
     c.seed = gust_seed;
-    if (params_.mass > 0.0) {
-      const double ratio = params_.mass / c.aircraft.mass;
-      c.aircraft.mass = params_.mass;
-      c.aircraft.Jx *= ratio;
-      c.aircraft.Jy *= ratio;
-      c.aircraft.Jz *= ratio;
-      c.aircraft.Jxz *= ratio;
-    }
+    c.aircraft = params_.airframe();
     c.autopilot.airspeed_min = params_.airspeed_min;
     c.autopilot.design_airspeed = params_.design_airspeed;
     return std::make_unique<aircraft::FixedWingVehicle>(c);

@@ -111,6 +111,13 @@ SimNode::SimNode(dds::Node& node, SimParams params)
                          << params_.airspeed_min << ", airspeed_max " << params_.airspeed_max
                          << " m/s): its autopilot flies such commands at the limit "
                          << "(counted as unflyable_commands); a lighter airframe: deploy/params/airframe_hil.yaml";
+  // Below the slowest level trim the autopilot's airspeed floor lets the airframe sink (13.5 kg
+  // with airspeed_min 9.5 m/s flew 90 m low, and nothing said so).
+  if (const auto slowest = params_.slowest_level_trim_above_min())
+    service::log::warn() << "fixed_wing.airspeed_min " << params_.airspeed_min
+                         << " m/s is below what the airframe holds in level flight: at " << params_.airframe().mass
+                         << " kg its slowest level trim is " << *slowest
+                         << " m/s; slower commands lose altitude (raise airspeed_min, or lower fixed_wing.mass)";
 }
 
 SimNode::~SimNode()

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aircraft/fixed_wing_dynamics.hpp"
+#include "aircraft/trim.hpp"
 #include "names/names.hpp"
 
 namespace curvetrack::sim {
@@ -178,6 +180,7 @@ SimParams SimParams::from(const config::ParameterSet& p)
   if (r.airspeed_max <= r.airspeed_min)
     throw p.error("fixed_wing.airspeed_max", "must be above fixed_wing.airspeed_min");
   r.design_airspeed = p.get_double("fixed_wing.design_airspeed");
+
   r.gnss.rate = p.get_double("gnss.rate");
   r.gnss.latency = p.get_double("gnss.latency");
   r.gnss.position = noise(p, "gnss.position");
@@ -240,5 +243,29 @@ void SimParams::validate() const
 
 const char* to_string(SimMode m) { return m == SimMode::kLockstep ? "lockstep" : "realtime"; }
 const char* to_string(VehicleModel m) { return m == VehicleModel::kFixedWing ? "fixed_wing" : "kinematic"; }
+
+std::optional<double> SimParams::slowest_level_trim_above_min() const
+{
+  if (model != VehicleModel::kFixedWing) return std::nullopt;
+  const aircraft::FixedWingDynamics dynamics(airframe());
+  if (aircraft::trim_level_flight(dynamics, airspeed_min).feasible) return std::nullopt;
+  double slowest = airspeed_min;
+  while (slowest < airspeed_max && !aircraft::trim_level_flight(dynamics, slowest).feasible) slowest += 0.1;
+  return std::ceil(slowest * 10.0) / 10.0;
+}
+
+aircraft::AircraftParams SimParams::airframe() const
+{
+  aircraft::AircraftParams a = aircraft::aerosonde_2012();
+  if (mass > 0.0) {
+    const double ratio = mass / a.mass;
+    a.mass = mass;
+    a.Jx *= ratio;
+    a.Jy *= ratio;
+    a.Jz *= ratio;
+    a.Jxz *= ratio;
+  }
+  return a;
+}
 
 }  // namespace curvetrack::sim

@@ -3,9 +3,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "aircraft/aircraft_params.hpp"
 #include "aircraft/sensors.hpp"
 #include "config/parameter_set.hpp"
 #include "config/schema.hpp"
@@ -83,6 +85,11 @@ struct SimParams {
   {
     return model != VehicleModel::kFixedWing || (airspeed >= airspeed_min && airspeed <= airspeed_max);
   }
+  // The fixed wing's airframe: the published Aerosonde, at `mass` if set (inertia scaled with it).
+  aircraft::AircraftParams airframe() const;
+  // The airframe's slowest level trim [m/s, to 0.1] when airspeed_min lies below it: the autopilot
+  // then flies commands it can only sink at. nullopt when it does not (or for the kinematic model).
+  std::optional<double> slowest_level_trim_above_min() const;
 };
 
 const char* to_string(SimMode m);

@@ -94,3 +94,25 @@ TEST(SimParams, TheDeployedParamsFilesLoad)
     EXPECT_EQ(s.mode, curvetrack::sim::SimMode::kLockstep) << file;
   }
 }
+
+// The sim warns when the autopilot's airspeed floor lies below the airframe's slowest level trim.
+TEST(SimParams, AnAirspeedFloorBelowTheSlowestLevelTrimIsKnown)
+{
+  SimParams p;
+  p.model = curvetrack::sim::VehicleModel::kFixedWing;
+  p.airspeed_min = 9.5;
+  p.airspeed_max = 30.0;
+  p.mass = 0.0;  // the published 13.5 kg: it trims from 14.5 m/s
+  const auto slowest = p.slowest_level_trim_above_min();
+  ASSERT_TRUE(slowest.has_value());
+  EXPECT_GT(*slowest, 14.0);
+  EXPECT_LT(*slowest, 15.0);
+  p.airspeed_min = 16.0;  // the shipped 13.5 kg floor
+  EXPECT_FALSE(p.slowest_level_trim_above_min().has_value());
+  p.airspeed_min = 9.5;
+  p.mass = 5.0;  // deploy/params/airframe_hil.yaml: trims from 8.85 m/s
+  EXPECT_FALSE(p.slowest_level_trim_above_min().has_value());
+  p.model = curvetrack::sim::VehicleModel::kKinematic;
+  p.mass = 0.0;
+  EXPECT_FALSE(p.slowest_level_trim_above_min().has_value());
+}
