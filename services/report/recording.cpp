@@ -397,7 +397,27 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
   run.gaps[tracking_topic] =
       metrics::find_gaps(times(run.data.tracking, [](const metrics::TrackingSample& k) { return k.t; }));
   run.gaps[command_topic] = metrics::find_gaps(times(run.commands, [](const CommandPoint& c) { return c.t; }));
-  if (!run.trajectory_t.empty()) run.gaps[truth_topic] = metrics::find_gaps(run.trajectory_t);
+  if (!run.trajectory_t.empty()) {
+    metrics::Gaps& g = run.gaps[truth_topic] = metrics::find_gaps(run.trajectory_t);
+    // A recorder that matched the sim late (or lost it early) holds the truth of part of the run
+    // only: the steps the loop flew (its commands) before the first or after the last truth sample
+    // are gaps too, not a shorter run.
+    const auto [first, last] = std::minmax_element(run.trajectory_t.begin(), run.trajectory_t.end());
+    std::vector<double> flown = times(run.commands, [](const CommandPoint& c) { return c.t; });
+    if (!flown.empty() && g.step > 0.0) {
+      const auto [flown_first, flown_last] = std::minmax_element(flown.begin(), flown.end());
+      for (const double missed : {*first - *flown_first, *flown_last - *last})
+        if (metrics::is_gap(g, missed)) {
+          ++g.gaps;
+          g.missing += static_cast<std::size_t>(std::lround(missed / g.step));
+          g.gap_time += missed;
+          if (missed > g.longest) {
+            g.longest = missed;
+            g.longest_start = missed == *first - *flown_first ? *flown_first : *last;
+          }
+        }
+    }
+  }
   for (const auto& [topic, g] : run.gaps)
     if (g.gaps > 0)
       run.notes.push_back(topic + ": " + std::to_string(g.gaps) + " gaps, about " + std::to_string(g.missing) + " of " +

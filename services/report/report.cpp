@@ -459,8 +459,9 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const ReportPara
         "commanded altitude (SimTruth `altitude_command`) over the run; **crashed**: the sim flagged the vehicle as "
         "on the ground (`floor_altitude`), after which it was no longer flown.\n"
      << "- **gaps**: where a per-step topic (tracking, command, truth) has a stamp difference above 1.5 x its median "
-        "one, samples are missing (best-effort topics, realtime runs): counted per topic in the runs' notes and "
-        "metrics.csv, and the figures' lines break there.\n";
+        "one, samples are missing (best-effort topics, realtime runs); truth that starts after the first command or "
+        "ends before the last (a recorder that matched the sim late) is a gap too: counted per topic in the runs' "
+        "notes and metrics.csv, and the figures' lines break there.\n";
 
   if (!figures.empty()) {
     md << "\n## Figures\n\n";

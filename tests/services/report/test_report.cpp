@@ -44,6 +44,7 @@ struct FlightSpec {
   double sink_rate = 0.0;        // truth z = 100 - sink_rate t (altitude_command 100)
   int crash_at = -1;             // truth sample flagged crashed; nothing is written after it
   int gap_from = -1, gap_to = -1;  // samples [gap_from, gap_to) of tracking and truth are missing
+  int truth_from = 0;              // truth samples before this one are missing (a recorder that matched late)
   bool ros2msg = false;            // schemas as `curvetrack-recorder --schema-encoding ros2msg` writes them
 };
 
@@ -118,7 +119,7 @@ void write_flight(const std::string& file, const FlightSpec& spec)
       c.episode(episode);
       rec.write<msg::ControlCommandPubSubType>(spec.ns + "/control/command", "curvetrack_msgs::msg::ControlCommand", c, t);
     }
-    if (spec.truth && !in_gap) {
+    if (spec.truth && !in_gap && i >= spec.truth_from) {
       msg::SimTruth s;
       s.header().stamp(stamp_of(stamp));
       s.episode(episode);
@@ -433,6 +434,23 @@ TEST_F(ReportTest, GapsAreCountedPerTopicAndBreakTheFiguresLines)
   EXPECT_EQ(polyline_sizes(file("out/trajectories.svg")), (std::vector<std::size_t>{1201, 200, 261}));
   EXPECT_EQ(polyline_sizes(file("out/tracking_errors.svg")), (std::vector<std::size_t>{200, 261, 2, 2, 200, 261}));
   EXPECT_EQ(polyline_sizes(file("out/control_inputs.svg")), (std::vector<std::size_t>{481, 2, 2, 481, 2, 2}));
+}
+
+// A recorder that matched the sim late holds the truth of the run's end only: the steps the loop
+// flew before (its commands) are a gap of sim/truth, not a shorter run.
+TEST_F(ReportTest, TruthThatStartsLateIsAGap)
+{
+  FlightSpec spec;
+  spec.truth_from = 100;  // the first 12.5 s
+  write_flight(file("late.mcap"), spec);
+  const auto r = run_report({file("late.mcap"), "--out", file("out")});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  auto row = read_csv(file("out/metrics.csv"))["irl"];
+  EXPECT_EQ(row.at("truth_gaps"), "1");
+  EXPECT_EQ(row.at("tracking_gaps"), "0");
+  EXPECT_EQ(row.at("command_gaps"), "0");
+  const std::string md = read_text(file("out/report.md"));
+  EXPECT_TRUE(contains(md, "/uav1/sim/truth: 1 gaps, about 100 of 481 samples missing")) << md;
 }
 
 TEST_F(ReportTest, LongRunsGiveSmallFigures)
