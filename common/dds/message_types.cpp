@@ -14,22 +14,7 @@ namespace curvetrack::dds {
                     &detail::make_type_support<curvetrack_msgs::msg::Type, curvetrack_msgs::msg::Type##PubSubType>}; \
   }
 
-CURVETRACK_TYPE_INFO(Airspeed)
-CURVETRACK_TYPE_INFO(Clock)
-CURVETRACK_TYPE_INFO(ControlCommand)
-CURVETRACK_TYPE_INFO(Diagnostics)
-CURVETRACK_TYPE_INFO(EpisodeStart)
-CURVETRACK_TYPE_INFO(Gnss)
-CURVETRACK_TYPE_INFO(Imu)
-CURVETRACK_TYPE_INFO(IrlSample)
-CURVETRACK_TYPE_INFO(LearnerStatus)
-CURVETRACK_TYPE_INFO(MissionRequest)
-CURVETRACK_TYPE_INFO(Path)
-CURVETRACK_TYPE_INFO(Policy)
-CURVETRACK_TYPE_INFO(SimCommand)
-CURVETRACK_TYPE_INFO(SimTruth)
-CURVETRACK_TYPE_INFO(TrackingStatus)
-CURVETRACK_TYPE_INFO(VehicleState)
+CURVETRACK_FOR_EACH_MESSAGE_TYPE(CURVETRACK_TYPE_INFO)
 
 #undef CURVETRACK_TYPE_INFO
 

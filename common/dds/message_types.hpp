@@ -19,24 +19,30 @@
 #include "curvetrack_msgs/TrackingStatus.h"
 #include "curvetrack_msgs/VehicleState.h"
 
+// The contract's topic types, the one list of them (each X(Name) below stands for one).
+#define CURVETRACK_FOR_EACH_MESSAGE_TYPE(X) \
+  X(Airspeed)                               \
+  X(Clock)                                  \
+  X(ControlCommand)                         \
+  X(Diagnostics)                            \
+  X(EpisodeStart)                           \
+  X(Gnss)                                   \
+  X(Imu)                                    \
+  X(IrlSample)                              \
+  X(LearnerStatus)                          \
+  X(MissionRequest)                         \
+  X(Path)                                   \
+  X(Policy)                                 \
+  X(SimCommand)                             \
+  X(SimTruth)                               \
+  X(TrackingStatus)                         \
+  X(VehicleState)
+
 // Fast DDS' type support of each (generated), declared only: dds/message_pubsub_types.hpp defines them.
 namespace curvetrack_msgs::msg {
-class AirspeedPubSubType;
-class ClockPubSubType;
-class ControlCommandPubSubType;
-class DiagnosticsPubSubType;
-class EpisodeStartPubSubType;
-class GnssPubSubType;
-class ImuPubSubType;
-class IrlSamplePubSubType;
-class LearnerStatusPubSubType;
-class MissionRequestPubSubType;
-class PathPubSubType;
-class PolicyPubSubType;
-class SimCommandPubSubType;
-class SimTruthPubSubType;
-class TrackingStatusPubSubType;
-class VehicleStatePubSubType;
+#define CURVETRACK_DECLARE_PUBSUB_TYPE(Type) class Type##PubSubType;
+CURVETRACK_FOR_EACH_MESSAGE_TYPE(CURVETRACK_DECLARE_PUBSUB_TYPE)
+#undef CURVETRACK_DECLARE_PUBSUB_TYPE
 }  // namespace curvetrack_msgs::msg
 
 namespace curvetrack::dds {
@@ -71,22 +77,7 @@ TypeInfo type_info();
     static constexpr const char* kIdlFile = #Type ".idl";                              \
   };
 
-CURVETRACK_DDS_MESSAGE(Airspeed)
-CURVETRACK_DDS_MESSAGE(Clock)
-CURVETRACK_DDS_MESSAGE(ControlCommand)
-CURVETRACK_DDS_MESSAGE(Diagnostics)
-CURVETRACK_DDS_MESSAGE(EpisodeStart)
-CURVETRACK_DDS_MESSAGE(Gnss)
-CURVETRACK_DDS_MESSAGE(Imu)
-CURVETRACK_DDS_MESSAGE(IrlSample)
-CURVETRACK_DDS_MESSAGE(LearnerStatus)
-CURVETRACK_DDS_MESSAGE(MissionRequest)
-CURVETRACK_DDS_MESSAGE(Path)
-CURVETRACK_DDS_MESSAGE(Policy)
-CURVETRACK_DDS_MESSAGE(SimCommand)
-CURVETRACK_DDS_MESSAGE(SimTruth)
-CURVETRACK_DDS_MESSAGE(TrackingStatus)
-CURVETRACK_DDS_MESSAGE(VehicleState)
+CURVETRACK_FOR_EACH_MESSAGE_TYPE(CURVETRACK_DDS_MESSAGE)
 
 #undef CURVETRACK_DDS_MESSAGE
 
@@ -101,22 +92,9 @@ struct MessageTag {
 template <class Fn>
 void for_each_message_type(Fn&& fn)
 {
-  fn(MessageTag<curvetrack_msgs::msg::Airspeed>{});
-  fn(MessageTag<curvetrack_msgs::msg::Clock>{});
-  fn(MessageTag<curvetrack_msgs::msg::ControlCommand>{});
-  fn(MessageTag<curvetrack_msgs::msg::Diagnostics>{});
-  fn(MessageTag<curvetrack_msgs::msg::EpisodeStart>{});
-  fn(MessageTag<curvetrack_msgs::msg::Gnss>{});
-  fn(MessageTag<curvetrack_msgs::msg::Imu>{});
-  fn(MessageTag<curvetrack_msgs::msg::IrlSample>{});
-  fn(MessageTag<curvetrack_msgs::msg::LearnerStatus>{});
-  fn(MessageTag<curvetrack_msgs::msg::MissionRequest>{});
-  fn(MessageTag<curvetrack_msgs::msg::Path>{});
-  fn(MessageTag<curvetrack_msgs::msg::Policy>{});
-  fn(MessageTag<curvetrack_msgs::msg::SimCommand>{});
-  fn(MessageTag<curvetrack_msgs::msg::SimTruth>{});
-  fn(MessageTag<curvetrack_msgs::msg::TrackingStatus>{});
-  fn(MessageTag<curvetrack_msgs::msg::VehicleState>{});
+#define CURVETRACK_CALL_WITH_TAG(Type) fn(MessageTag<curvetrack_msgs::msg::Type>{});
+  CURVETRACK_FOR_EACH_MESSAGE_TYPE(CURVETRACK_CALL_WITH_TAG)
+#undef CURVETRACK_CALL_WITH_TAG
 }
 
 }  // namespace curvetrack::dds

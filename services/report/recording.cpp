@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "core/input_error.hpp"
 #include "curvetrack_msgs/ControlCommandPubSubTypes.h"
@@ -406,14 +407,16 @@ RecordedRun read_recording(const std::string& file, const std::string& ns)
     std::vector<double> flown = times(run.commands, [](const CommandPoint& c) { return c.t; });
     if (!flown.empty() && g.step > 0.0) {
       const auto [flown_first, flown_last] = std::minmax_element(flown.begin(), flown.end());
-      for (const double missed : {*first - *flown_first, *flown_last - *last})
+      // (gap start, gap length): the head before the first truth sample, the tail after the last.
+      for (const auto& [start, missed] :
+           {std::pair{*flown_first, *first - *flown_first}, std::pair{*last, *flown_last - *last}})
         if (metrics::is_gap(g, missed)) {
           ++g.gaps;
           g.missing += static_cast<std::size_t>(std::lround(missed / g.step));
           g.gap_time += missed;
           if (missed > g.longest) {
             g.longest = missed;
-            g.longest_start = missed == *first - *flown_first ? *flown_first : *last;
+            g.longest_start = start;
           }
         }
     }
